@@ -1,3 +1,24 @@
-"""mechlti: dynamic response of linear mechanical systems, on python-control."""
+"""mechlti: dynamic response of linear mechanical systems, on python-control.
+
+Modules
+-------
+sdof
+    Closed-form time responses of first- and second-order systems (Angeles, Ch. 2).
+identify
+    Damping identification (logarithmic decrement).
+systems
+    :class:`SecondOrderSystem` and :class:`FirstOrderSystem`, thin holders of physical
+    parameters that build python-control objects.
+plotting
+    Figures (imports matplotlib when first used; never touches global state).
+
+Importing mechlti imports numpy and scipy only: python-control and matplotlib load
+when a function needs them, sympy never at import.
+"""
+
+from . import identify, sdof
+from .systems import FirstOrderSystem, SecondOrderSystem
+
 __version__ = "0.1.0"
-from . import sdof  # noqa: F401
+
+__all__ = ["SecondOrderSystem", "FirstOrderSystem", "sdof", "identify", "__version__"]

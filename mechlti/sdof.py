@@ -657,12 +657,12 @@ def _sampled_input(t, f, name_f="f"):
                          f"{t.shape}, got {f.shape}")
     if t[0] != 0.0:
         raise ValueError("t must start at 0 for a sampled input (the state is given at t = 0); "
-                         f"got t[0] = {t[0]!r}")
+                         f"got t[0] = {float(t[0])!r}")
     h = np.diff(t)
     if np.any(h <= 0):
         i = int(np.argmax(h <= 0))
-        raise ValueError(f"t must be strictly increasing; got t[{i}] = {t[i]!r} "
-                         f"and t[{i + 1}] = {t[i + 1]!r}")
+        raise ValueError(f"t must be strictly increasing; got t[{i}] = {float(t[i])!r} "
+                         f"and t[{i + 1}] = {float(t[i + 1])!r}")
     return t, f, h
 
 
@@ -714,16 +714,20 @@ def _second_order_steps(wn, zeta, h):
 
 def _quad_convolution(kernel, f, t, name="f"):
     """x(t) = int_0^t f(t - s) kernel(s) ds for each t (adaptive quadrature)."""
+
+    def value(s):
+        fs = float(f(s))
+        if not np.isfinite(fs):
+            raise ValueError(f"{name} must return finite values; got {fs!r} at t = {float(s)!r}")
+        return fs
+
     out = np.zeros(t.shape)
     flat = out.reshape(-1)
     for i, ti in enumerate(t.reshape(-1)):
         if ti <= 0.0:
             continue
-        val, _ = integrate.quad(lambda s, ti=ti: float(f(ti - s)) * kernel(s), 0.0, ti,
-                                epsabs=1e-14, epsrel=1e-12, limit=1000)
-        flat[i] = val
-    if not np.all(np.isfinite(out)):
-        raise ValueError(f"{name} returned a non-finite value inside the integration range")
+        flat[i], _ = integrate.quad(lambda s, ti=ti: value(ti - s) * kernel(s), 0.0, ti,
+                                    epsabs=1e-14, epsrel=1e-12, limit=1000)
     return out
 
 

@@ -1,0 +1,657 @@
+r"""First- and second-order mechanical systems as thin holders of their parameters.
+
+The mathematics lives in :mod:`mechlti.sdof`; these classes hold the physical
+parameters, convert them to python-control objects with named signals, and call the
+closed forms with the right scaling. python-control is imported only when a method
+needs it, so that ``import mechlti`` stays light.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Literal, get_args
+
+import numpy as np
+
+from . import _validation as _v
+from . import sdof
+from .identify import decrement_from_damping_ratio
+
+__all__ = ["SecondOrderSystem", "FirstOrderSystem", "Output", "Regime"]
+
+Output = Literal["displacement", "velocity", "acceleration"]
+Regime = Literal["undamped", "underdamped", "critically damped", "overdamped"]
+
+_SIGNAL = {"displacement": "x", "velocity": "v", "acceleration": "a"}
+# damping ratios within this relative distance of 1 count as critically damped
+_CRITICAL_TOL = 4 * np.finfo(float).eps
+
+
+def _outputs(output) -> tuple[str, ...]:
+    names = (output,) if isinstance(output, str) else tuple(output)
+    allowed = get_args(Output)
+    if not names:
+        raise ValueError(f"output must name at least one of {allowed}; got an empty sequence")
+    for name in names:
+        if name not in allowed:
+            raise ValueError(f"output must be one of {allowed} or a sequence of them; got {name!r}")
+    if len(set(names)) != len(names):
+        raise ValueError(f"output must not repeat a signal; got {names!r}")
+    return names
+
+
+def _siso_polynomials(system, what: str):
+    """Numerator and denominator of a continuous SISO python-control system."""
+    import control as ct
+
+    if not isinstance(system, (ct.StateSpace, ct.TransferFunction)):
+        raise TypeError(
+            f"system must be a control.StateSpace or control.TransferFunction; "
+            f"got {type(system).__name__}"
+        )
+    if system.ninputs != 1 or system.noutputs != 1:
+        raise ValueError(
+            f"system must be single-input single-output; got {system.ninputs} inputs and "
+            f"{system.noutputs} outputs"
+        )
+    if not system.isctime(strict=True):
+        raise ValueError(f"system must be continuous-time; got dt = {system.dt!r}")
+    tf = system if isinstance(system, ct.TransferFunction) else ct.ss2tf(system)
+    num = np.atleast_1d(np.asarray(tf.num[0][0], dtype=float))
+    den = np.atleast_1d(np.asarray(tf.den[0][0], dtype=float))
+    scale = max(np.max(np.abs(num)), np.max(np.abs(den)))
+    num = np.where(np.abs(num) <= 1e-12 * scale, 0.0, num)
+    den = np.where(np.abs(den) <= 1e-12 * scale, 0.0, den)
+    num, den = np.trim_zeros(num, "f"), np.trim_zeros(den, "f")
+    return num, den
+
+
+class SecondOrderSystem:
+    r"""A mass-spring-damper :math:`m\ddot x + c\dot x + kx = F(t)` (Eq. 1.58).
+
+    Parameters
+    ----------
+    mass : float
+        Mass m (or moment of inertia), > 0 [kg] (or [kg·m²]).
+    damping : float
+        Viscous damping coefficient c, >= 0 [N·s/m] (or [N·m·s/rad]).
+    stiffness : float
+        Stiffness k, > 0 [N/m] (or [N·m/rad]).
+
+    Notes
+    -----
+    :math:`\omega_n = \sqrt{k/m}`, :math:`\zeta = c/(2\sqrt{km})`,
+    :math:`\omega_d = \omega_n\sqrt{1-\zeta^2}` (Eqs. 1.58, 2.22b). The response methods
+    take the applied force F [N] as input, so the displacement per unit static force is
+    :math:`1/k`; the functions of :mod:`mechlti.sdof` use the book's normalised input
+    :math:`f = F/m`.
+
+    Examples
+    --------
+    >>> s = SecondOrderSystem(mass=2.0, damping=4.0, stiffness=50.0)
+    >>> s.natural_frequency, s.damping_ratio, s.regime
+    (5.0, 0.2, 'underdamped')
+    """
+
+    __slots__ = ("_mass", "_damping", "_stiffness")
+
+    def __init__(self, mass, damping, stiffness):
+        self._mass = _v.scalar(mass, "mass", _v.positive)
+        self._damping = _v.scalar(damping, "damping", _v.nonnegative)
+        self._stiffness = _v.scalar(stiffness, "stiffness", _v.positive)
+
+    @classmethod
+    def from_natural_frequency(cls, natural_frequency, damping_ratio, mass=1.0):
+        """Build from :math:`\\omega_n` and :math:`\\zeta` (and the mass).
+
+        Parameters
+        ----------
+        natural_frequency : float
+            Undamped natural frequency, > 0 [rad/s].
+        damping_ratio : float
+            Damping ratio, >= 0 [-].
+        mass : float, optional
+            Mass, > 0 [kg].
+
+        Returns
+        -------
+        SecondOrderSystem
+        """
+        wn = _v.scalar(natural_frequency, "natural_frequency", _v.positive)
+        zeta = _v.scalar(damping_ratio, "damping_ratio", _v.nonnegative)
+        m = _v.scalar(mass, "mass", _v.positive)
+        obj = cls(m, 2.0 * zeta * m * wn, m * wn * wn)
+        return obj
+
+    @classmethod
+    def from_lti(cls, system):
+        """Build from a second-order SISO python-control system.
+
+        Parameters
+        ----------
+        system : control.StateSpace or control.TransferFunction
+            Continuous-time, with transfer function :math:`b\\,s^p/(a_2s^2 + a_1s + a_0)`,
+            p = 0, 1 or 2 (displacement, velocity or acceleration over force).
+
+        Returns
+        -------
+        SecondOrderSystem
+            With mass :math:`a_2/b`, damping :math:`a_1/b`, stiffness :math:`a_0/b`. A model
+            with the normalised input f = F/m gives mass 1.
+
+        Examples
+        --------
+        >>> import control as ct
+        >>> SecondOrderSystem.from_lti(ct.tf([1], [2.0, 4.0, 50.0]))
+        SecondOrderSystem(mass=2.0, damping=4.0, stiffness=50.0)
+        """
+        num, den = _siso_polynomials(system, "system")
+        if den.size != 3:
+            raise ValueError(
+                f"system must be of second order; got a denominator of degree {den.size - 1}"
+            )
+        nonzero = np.flatnonzero(num)
+        if nonzero.size != 1:
+            raise ValueError(
+                "system must have a numerator b*s**p with p in (0, 1, 2) (displacement, "
+                f"velocity or acceleration over force); got numerator {num.tolist()}"
+            )
+        b = num[nonzero[0]]
+        a2, a1, a0 = den / b
+        if not (a2 > 0 and a1 >= 0 and a0 > 0):
+            raise ValueError(
+                "system must be a mass-spring-damper with mass > 0, damping >= 0 and "
+                f"stiffness > 0; got mass {a2!r}, damping {a1!r}, stiffness {a0!r}"
+            )
+        return cls(a2, a1, a0)
+
+    # ---- parameters -------------------------------------------------------------------
+
+    @property
+    def mass(self) -> float:
+        """Mass m [kg]."""
+        return self._mass
+
+    @property
+    def damping(self) -> float:
+        """Viscous damping coefficient c [N·s/m]."""
+        return self._damping
+
+    @property
+    def stiffness(self) -> float:
+        """Stiffness k [N/m]."""
+        return self._stiffness
+
+    @property
+    def natural_frequency(self) -> float:
+        """Undamped natural frequency :math:`\\sqrt{k/m}` [rad/s]."""
+        return math.sqrt(self._stiffness / self._mass)
+
+    @property
+    def damping_ratio(self) -> float:
+        """Damping ratio :math:`c/(2\\sqrt{km})` [-]."""
+        return self._damping / (2.0 * math.sqrt(self._stiffness * self._mass))
+
+    @property
+    def damped_frequency(self) -> float:
+        """Damped natural frequency :math:`\\omega_n\\sqrt{1-\\zeta^2}`; nan when overdamped [rad/s]."""
+        z = self.damping_ratio
+        if self.regime == "critically damped":
+            return 0.0
+        if z > 1:
+            return math.nan
+        return self.natural_frequency * math.sqrt((1.0 - z) * (1.0 + z))
+
+    @property
+    def regime(self) -> Regime:
+        """One of ``"undamped"``, ``"underdamped"``, ``"critically damped"``, ``"overdamped"``.
+
+        A damping ratio within four rounding units of 1 counts as critically damped.
+        """
+        z = self.damping_ratio
+        if z == 0.0:
+            return "undamped"
+        if abs(z - 1.0) <= _CRITICAL_TOL:
+            return "critically damped"
+        return "underdamped" if z < 1 else "overdamped"
+
+    @property
+    def logarithmic_decrement(self) -> float:
+        """Logarithmic decrement :math:`2\\pi\\zeta/\\sqrt{1-\\zeta^2}` (Eq. 2.26); inf when ζ >= 1 [-]."""
+        if self.damping_ratio >= 1 or self.regime == "critically damped":
+            return math.inf
+        return decrement_from_damping_ratio(self.damping_ratio)
+
+    @property
+    def static_deflection(self) -> float:
+        """Deflection under the system's own weight, :math:`mg/k` with g = 9.81 [m]."""
+        return self._mass * 9.81 / self._stiffness
+
+    def __repr__(self) -> str:
+        return (f"SecondOrderSystem(mass={self._mass!r}, damping={self._damping!r}, "
+                f"stiffness={self._stiffness!r})")
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, SecondOrderSystem):
+            return NotImplemented
+        return (self._mass, self._damping, self._stiffness) == (
+            other._mass, other._damping, other._stiffness)
+
+    def __hash__(self) -> int:
+        return hash((self._mass, self._damping, self._stiffness))
+
+    # ---- python-control objects ----------------------------------------------------------
+
+    def _matrices(self, output, normalized):
+        names = _outputs(output)
+        m, c, k = self._mass, self._damping, self._stiffness
+        gain = 1.0 if normalized else 1.0 / m
+        A = np.array([[0.0, 1.0], [-k / m, -c / m]])
+        B = np.array([[0.0], [gain]])
+        rows = {"displacement": ([1.0, 0.0], 0.0), "velocity": ([0.0, 1.0], 0.0),
+                "acceleration": ([-k / m, -c / m], gain)}
+        C = np.array([rows[n][0] for n in names])
+        D = np.array([[rows[n][1]] for n in names])
+        return names, A, B, C, D
+
+    def ss(self, output: Output | Sequence[Output] = "displacement", *,
+           normalized: bool = False, name: str | None = None):
+        """State-space model with states ``x`` [m] and ``v`` [m/s].
+
+        Parameters
+        ----------
+        output : str or sequence of str, optional
+            ``"displacement"`` (signal ``x``), ``"velocity"`` (``v``), ``"acceleration"``
+            (``a``), or a sequence of them for several outputs.
+        normalized : bool, optional
+            Take the book's input f = F/m (signal ``f``, [m/s²]) instead of the force
+            (signal ``F``, [N]).
+        name : str, optional
+            Name of the python-control system.
+
+        Returns
+        -------
+        control.StateSpace
+            :math:`\\mathbf A = [[0, 1], [-k/m, -c/m]]`, :math:`\\mathbf B = [0, 1/m]^T`
+            (or :math:`[0, 1]^T` normalised), built from m, c, k directly.
+
+        Examples
+        --------
+        >>> sys = SecondOrderSystem(1.0, 0.4, 4.0).ss(["displacement", "acceleration"])
+        >>> sys.input_labels, sys.output_labels, sys.state_labels
+        (['F'], ['x', 'a'], ['x', 'v'])
+        """
+        import control as ct
+
+        names, A, B, C, D = self._matrices(output, normalized)
+        kw = {} if name is None else {"name": name}
+        return ct.ss(A, B, C, D, inputs=["f" if normalized else "F"],
+                     outputs=[_SIGNAL[n] for n in names], states=["x", "v"], **kw)
+
+    def tf(self, output: Output | Sequence[Output] = "displacement", *,
+           normalized: bool = False, name: str | None = None):
+        """Transfer function from force (or f = F/m) to the chosen output(s).
+
+        Parameters
+        ----------
+        output : str or sequence of str, optional
+            As in :meth:`ss`.
+        normalized : bool, optional
+            As in :meth:`ss`.
+        name : str, optional
+            Name of the python-control system.
+
+        Returns
+        -------
+        control.TransferFunction
+            :math:`s^p/(ms^2 + cs + k)` with p = 0, 1, 2 for displacement, velocity and
+            acceleration (:math:`s^p/(s^2 + 2\\zeta\\omega_n s + \\omega_n^2)` normalised); one
+            row per output.
+
+        Examples
+        --------
+        >>> print(SecondOrderSystem(1.0, 0.4, 4.0).tf())  # doctest: +ELLIPSIS
+        <TransferFunction>: ...
+        Inputs (1): ['F']
+        Outputs (1): ['x']
+        <BLANKLINE>
+        <BLANKLINE>
+                1
+          -------------
+          s^2 + 0.4 s + 4
+        <BLANKLINE>
+        """
+        import control as ct
+
+        names = _outputs(output)
+        m, c, k = self._mass, self._damping, self._stiffness
+        den = [1.0, c / m, k / m] if normalized else [m, c, k]
+        power = {"displacement": [1.0], "velocity": [1.0, 0.0], "acceleration": [1.0, 0.0, 0.0]}
+        num = [[power[n]] for n in names]
+        kw = {} if name is None else {"name": name}
+        return ct.tf(num, [[den] for _ in names], inputs=["f" if normalized else "F"],
+                     outputs=[_SIGNAL[n] for n in names], **kw)
+
+    # ---- closed-form responses (force input) ---------------------------------------------
+
+    def _wz(self):
+        return self.natural_frequency, self.damping_ratio
+
+    def transition_matrix(self, t):
+        """:math:`e^{\\mathbf At}`, see :func:`mechlti.sdof.transition_matrix`.
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        """
+        return sdof.transition_matrix(*self._wz(), t)
+
+    def free_response(self, t, x0, v0, *, derivative: int = 0):
+        """Zero-input response, see :func:`mechlti.sdof.free_response`.
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        x0 : array_like
+            Initial displacement [m].
+        v0 : array_like
+            Initial velocity [m/s].
+        derivative : {0, 1}, optional
+            0 for displacement [m], 1 for velocity [m/s].
+        """
+        return sdof.free_response(*self._wz(), t, x0, v0, derivative=derivative)
+
+    def impulse_response(self, t):
+        """Displacement per unit impulse of force, :math:`j_I(t)/m` [m/(N·s)].
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        """
+        return sdof.impulse_response(*self._wz(), t) / self._mass
+
+    def step_response(self, t):
+        """Displacement per unit step of force, :math:`j_S(t)/m`; tends to 1/k [m/N].
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        """
+        return sdof.step_response(*self._wz(), t) / self._mass
+
+    def ramp_response(self, t):
+        """Displacement per unit ramp of force, :math:`j_R(t)/m` [m/(N/s)].
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        """
+        return sdof.ramp_response(*self._wz(), t) / self._mass
+
+    def doublet_response(self, t):
+        """Displacement per unit doublet of force, :math:`j_D(t)/m` [m/(N·s²)].
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        """
+        return sdof.doublet_response(*self._wz(), t) / self._mass
+
+    def total_response(self, t, force, x0=0.0, v0=0.0, *, derivative: int = 0):
+        """Response to a force history from an initial state, see :func:`mechlti.sdof.total_response`.
+
+        Parameters
+        ----------
+        t : array_like
+            Times [s]; for sampled force: 1-D, increasing, from 0.
+        force : callable or array_like
+            Applied force, callable ``force(t)`` or one sample per time [N].
+        x0 : float, optional
+            Initial displacement [m].
+        v0 : float, optional
+            Initial velocity [m/s].
+        derivative : {0, 1}, optional
+            0 for displacement [m], 1 for velocity [m/s].
+        """
+        m = self._mass
+        f = (lambda s: force(s) / m) if callable(force) else _v.real(force, "force") / m
+        return sdof.total_response(*self._wz(), t, f, x0, v0, derivative=derivative)
+
+    def step_metrics(self, *, settling_band: float = 0.02) -> sdof.StepMetrics:
+        """Step-response metrics, see :func:`mechlti.sdof.step_metrics`.
+
+        Parameters
+        ----------
+        settling_band : float, optional
+            Settling band as a fraction of the final value [-].
+
+        Returns
+        -------
+        StepMetrics
+            With ``final_value`` rescaled to the force input, 1/k [m/N].
+        """
+        metrics = sdof.step_metrics(*self._wz(), settling_band=settling_band)
+        d = metrics.to_dict()
+        d["final_value"] = 1.0 / self._stiffness
+        return sdof.StepMetrics(**d)
+
+
+class FirstOrderSystem:
+    r"""A first-order system :math:`\dot x = -a x + b\,u(t)` (Eqs. 2.4, 2.85).
+
+    Parameters
+    ----------
+    rate : float
+        Coefficient :math:`a = 1/\tau`; positive when stable, negative when unstable [1/s].
+    input_gain : float, optional
+        Input gain b, non-zero [unit of x / (s · unit of u)].
+
+    Examples
+    --------
+    A tugboat coasting on linear drag (Ex. 2.2.1): velocity state, force input.
+
+    >>> boat = FirstOrderSystem.from_mass_damper(mass=2.0e5, damping=1.0e4)
+    >>> boat.time_constant
+    20.0
+    """
+
+    __slots__ = ("_rate", "_gain")
+
+    def __init__(self, rate, *, input_gain=1.0):
+        self._rate = _v.scalar(rate, "rate")
+        gain = _v.scalar(input_gain, "input_gain")
+        if gain == 0.0:
+            raise ValueError("input_gain must be non-zero; got 0.0")
+        self._gain = gain
+
+    @classmethod
+    def from_time_constant(cls, time_constant, *, input_gain=1.0):
+        """Build from the time constant :math:`\\tau = 1/a`.
+
+        Parameters
+        ----------
+        time_constant : float
+            Time constant, > 0 [s].
+        input_gain : float, optional
+            Input gain b [unit of x / (s · unit of u)].
+        """
+        tau = _v.scalar(time_constant, "time_constant", _v.positive)
+        return cls(1.0 / tau, input_gain=input_gain)
+
+    @classmethod
+    def from_mass_damper(cls, mass, damping):
+        """Mass on a dashpot, velocity state: :math:`m\\dot v + cv = F`, so a = c/m, b = 1/m.
+
+        Parameters
+        ----------
+        mass : float
+            Mass, > 0 [kg].
+        damping : float
+            Damping coefficient, > 0 [N·s/m].
+        """
+        m = _v.scalar(mass, "mass", _v.positive)
+        c = _v.scalar(damping, "damping", _v.positive)
+        return cls(c / m, input_gain=1.0 / m)
+
+    @classmethod
+    def from_spring_damper(cls, damping, stiffness):
+        """Massless spring and dashpot: :math:`c\\dot x + kx = F`, so a = k/c, b = 1/c.
+
+        Parameters
+        ----------
+        damping : float
+            Damping coefficient, > 0 [N·s/m].
+        stiffness : float
+            Stiffness, > 0 [N/m].
+        """
+        c = _v.scalar(damping, "damping", _v.positive)
+        k = _v.scalar(stiffness, "stiffness", _v.positive)
+        return cls(k / c, input_gain=1.0 / c)
+
+    @classmethod
+    def from_lti(cls, system):
+        """Build from a first-order SISO python-control system :math:`b/(s + a)`.
+
+        Parameters
+        ----------
+        system : control.StateSpace or control.TransferFunction
+            Continuous-time, strictly proper, of first order.
+        """
+        num, den = _siso_polynomials(system, "system")
+        if den.size != 2 or num.size != 1:
+            raise ValueError(
+                "system must be b/(s + a), strictly proper and of first order; got numerator "
+                f"{num.tolist()} and denominator {den.tolist()}"
+            )
+        return cls(den[1] / den[0], input_gain=num[0] / den[0])
+
+    @property
+    def rate(self) -> float:
+        """Coefficient a [1/s]."""
+        return self._rate
+
+    @property
+    def input_gain(self) -> float:
+        """Input gain b."""
+        return self._gain
+
+    @property
+    def time_constant(self) -> float:
+        """Time constant :math:`1/a`; inf when a = 0, negative when unstable [s]."""
+        return math.inf if self._rate == 0 else 1.0 / self._rate
+
+    @property
+    def stable(self) -> bool:
+        """Whether the free response decays (a > 0)."""
+        return self._rate > 0
+
+    def __repr__(self) -> str:
+        return f"FirstOrderSystem(rate={self._rate!r}, input_gain={self._gain!r})"
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, FirstOrderSystem):
+            return NotImplemented
+        return (self._rate, self._gain) == (other._rate, other._gain)
+
+    def __hash__(self) -> int:
+        return hash((self._rate, self._gain))
+
+    def ss(self, *, name: str | None = None):
+        """State-space model with input ``u``, state and output ``x``.
+
+        Parameters
+        ----------
+        name : str, optional
+            Name of the python-control system.
+
+        Returns
+        -------
+        control.StateSpace
+        """
+        import control as ct
+
+        kw = {} if name is None else {"name": name}
+        return ct.ss([[-self._rate]], [[self._gain]], [[1.0]], [[0.0]],
+                     inputs=["u"], outputs=["x"], states=["x"], **kw)
+
+    def tf(self, *, name: str | None = None):
+        """Transfer function :math:`b/(s + a)`.
+
+        Parameters
+        ----------
+        name : str, optional
+            Name of the python-control system.
+
+        Returns
+        -------
+        control.TransferFunction
+        """
+        import control as ct
+
+        kw = {} if name is None else {"name": name}
+        return ct.tf([self._gain], [1.0, self._rate], inputs=["u"], outputs=["x"], **kw)
+
+    def free_response(self, t, x0):
+        """:math:`x_0 e^{-at}` (Eq. 2.8).
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        x0 : array_like
+            Initial state [unit of x].
+        """
+        return sdof.first_order_free_response(self._rate, t, x0)
+
+    def impulse_response(self, t):
+        """:math:`b\\,h_I(t)` (Eq. 2.42b).
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        """
+        return self._gain * sdof.first_order_impulse_response(self._rate, t)
+
+    def step_response(self, t):
+        """:math:`b\\,h_S(t)` (Eq. 2.60c).
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        """
+        return self._gain * sdof.first_order_step_response(self._rate, t)
+
+    def ramp_response(self, t):
+        """:math:`b\\,h_R(t)` (Eq. 2.62, corrected).
+
+        Parameters
+        ----------
+        t : array_like
+            Time [s].
+        """
+        return self._gain * sdof.first_order_ramp_response(self._rate, t)
+
+    def total_response(self, t, u, x0=0.0):
+        """Response to an input history from :math:`x(0) = x_0` (Eq. 2.86).
+
+        Parameters
+        ----------
+        t : array_like
+            Times [s]; for a sampled input: 1-D, increasing, from 0.
+        u : callable or array_like
+            Input, callable ``u(t)`` or one sample per time [unit of u].
+        x0 : float, optional
+            Initial state [unit of x].
+        """
+        b = self._gain
+        f = (lambda s: b * u(s)) if callable(u) else b * _v.real(u, "u")
+        return sdof.first_order_total_response(self._rate, t, f, x0)
