@@ -565,5 +565,5 @@ def test_bad_sampled_inputs():
         sdof.shifted_steps_response(1.0, 0.1, t, [0, 1], [1])
     with pytest.raises(ValueError, match=r"settling_band must be in \(0, 1\); got 1.5"):
         sdof.step_metrics(1.0, 0.1, settling_band=1.5)
-    with pytest.raises(ValueError, match=r"f must return finite values; got nan at t = 1.0"):
+    with pytest.raises(ValueError, match=r"f must return finite values; got nan at t = 0.5"):
         sdof.zero_state_response(1.0, 0.1, 1.0, lambda s: np.nan)
