@@ -158,7 +158,7 @@ class SecondOrderSystem:
                 f"velocity or acceleration over force); got numerator {num.tolist()}"
             )
         b = num[nonzero[0]]
-        a2, a1, a0 = den / b
+        a2, a1, a0 = (float(a) for a in den / b)
         if not (a2 > 0 and a1 >= 0 and a0 > 0):
             raise ValueError(
                 "system must be a mass-spring-damper with mass > 0, damping >= 0 and "
@@ -530,7 +530,7 @@ class FirstOrderSystem:
                 "system must be b/(s + a), strictly proper and of first order; got numerator "
                 f"{num.tolist()} and denominator {den.tolist()}"
             )
-        return cls(den[1] / den[0], input_gain=num[0] / den[0])
+        return cls(float(den[1] / den[0]), input_gain=float(num[0] / den[0]))
 
     @property
     def rate(self) -> float:
