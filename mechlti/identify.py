@@ -21,14 +21,14 @@ def decrement_from_damping_ratio(damping_ratio, *, approximate: bool = False):
     Parameters
     ----------
     damping_ratio : array_like
-        Damping ratio :math:`\zeta`, in [0, 1) [-].
+        Damping ratio :math:`\zeta`, in [0, 1) [-]
     approximate : bool, optional
         Use the small-damping form :math:`\delta \approx 2\pi\zeta` (Eq. 2.28).
 
     Returns
     -------
     float or numpy.ndarray
-        Logarithmic decrement :math:`\delta` [-].
+        Logarithmic decrement :math:`\delta` [-]
 
     Notes
     -----
@@ -65,14 +65,14 @@ def damping_ratio_from_decrement(decrement, *, approximate: bool = False):
     Parameters
     ----------
     decrement : array_like
-        Logarithmic decrement :math:`\delta`, >= 0 [-].
+        Logarithmic decrement :math:`\delta`, >= 0 [-]
     approximate : bool, optional
         Use the small-damping form :math:`\zeta \approx \delta/(2\pi)` (Eq. 2.28).
 
     Returns
     -------
     float or numpy.ndarray
-        Damping ratio :math:`\zeta` [-].
+        Damping ratio :math:`\zeta` [-]
 
     Notes
     -----

@@ -24,7 +24,7 @@ def new_axes(nrows: int = 1, *, figsize=(6.4, 4.8), sharex: bool = True):
     nrows : int, optional
         Number of stacked axes.
     figsize : tuple of float, optional
-        Figure size [in].
+        Figure size [in]
     sharex : bool, optional
         Share the time axis.
 
@@ -90,11 +90,11 @@ def plot_time_responses(system: SecondOrderSystem, t=None, *, x0: float = 1.0, v
         The system.
     t : array_like, optional
         Times; by default three damped periods or six time constants of the slowest
-        mode [s].
+        mode [s]
     x0 : float, optional
-        Initial displacement of the free response [m].
+        Initial displacement of the free response [m]
     v0 : float, optional
-        Initial velocity of the free response [m/s].
+        Initial velocity of the free response [m/s]
     axes : sequence of three matplotlib.axes.Axes, optional
         Where to draw; new axes in a new figure by default.
 
@@ -115,7 +115,7 @@ def plot_time_responses(system: SecondOrderSystem, t=None, *, x0: float = 1.0, v
         "step": (system.step_response(t), "unit step response", "x [m/N]"),
     }
     lines = {}
-    for ax, (key, (y, title, ylabel)) in zip(axes, data.items()):
+    for ax, (key, (y, title, ylabel)) in zip(axes, data.items(), strict=True):
         (lines[key],) = ax.plot(t, y)
         ax.set_title(title)
         ax.set_ylabel(ylabel)
@@ -136,11 +136,11 @@ def plot_unit_family(kind: str, natural_frequency: float, damping_ratios, t, *, 
     kind : {"impulse", "step", "ramp", "doublet"}
         Which unit response of :mod:`mechlti.sdof`.
     natural_frequency : float
-        Undamped natural frequency [rad/s].
+        Undamped natural frequency [rad/s]
     damping_ratios : sequence of float
-        Damping ratios, one curve each [-].
+        Damping ratios, one curve each [-]
     t : array_like
-        Times [s].
+        Times [s]
     ax : matplotlib.axes.Axes, optional
         Where to draw; a new figure by default.
 

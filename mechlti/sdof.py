@@ -37,7 +37,6 @@ See ``docs/numerics.md`` for the error study against 50-digit mpmath.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -236,17 +235,17 @@ def transition_matrix(natural_frequency, damping_ratio, t) -> np.ndarray:
     Parameters
     ----------
     natural_frequency : array_like
-        Undamped natural frequency :math:`\omega_n`, > 0 [rad/s].
+        Undamped natural frequency :math:`\omega_n`, > 0 [rad/s]
     damping_ratio : array_like
-        Damping ratio :math:`\zeta`, >= 0 [-].
+        Damping ratio :math:`\zeta`, >= 0 [-]
     t : array_like
-        Time; any real value (:math:`e^{\mathbf At}` is defined for negative t too) [s].
+        Time; any real value (:math:`e^{\mathbf At}` is defined for negative t too) [s]
 
     Returns
     -------
     numpy.ndarray
         Shape ``(..., 2, 2)``, where ``...`` is the broadcast shape of the inputs.
-        Entry ``[..., 0, 1]`` is in [s], entry ``[..., 1, 0]`` in [1/s].
+        Entry ``[..., 0, 1]`` is in [s], entry ``[..., 1, 0]`` in [1/s]
 
     Notes
     -----
@@ -297,17 +296,17 @@ def free_response(natural_frequency, damping_ratio, t, x0, v0, *, derivative: in
     Parameters
     ----------
     natural_frequency : array_like
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : array_like
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     t : array_like
-        Time; the response is zero for t < 0 [s].
+        Time; the response is zero for t < 0 [s]
     x0 : array_like
-        Initial displacement [m].
+        Initial displacement [m]
     v0 : array_like
-        Initial velocity [m/s].
+        Initial velocity [m/s]
     derivative : {0, 1}, optional
-        0 for the displacement [m], 1 for the velocity [m/s].
+        0 for the displacement [m], 1 for the velocity [m/s]
 
     Returns
     -------
@@ -358,11 +357,11 @@ def impulse_response(natural_frequency, damping_ratio, t):
     Parameters
     ----------
     natural_frequency : array_like
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : array_like
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     t : array_like
-        Time [s].
+        Time [s]
 
     Returns
     -------
@@ -399,11 +398,11 @@ def step_response(natural_frequency, damping_ratio, t):
     Parameters
     ----------
     natural_frequency : array_like
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : array_like
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     t : array_like
-        Time [s].
+        Time [s]
 
     Returns
     -------
@@ -439,11 +438,11 @@ def ramp_response(natural_frequency, damping_ratio, t):
     Parameters
     ----------
     natural_frequency : array_like
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : array_like
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     t : array_like
-        Time [s].
+        Time [s]
 
     Returns
     -------
@@ -487,11 +486,11 @@ def doublet_response(natural_frequency, damping_ratio, t):
     Parameters
     ----------
     natural_frequency : array_like
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : array_like
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     t : array_like
-        Time; the value at t = 0 is the :math:`0^+` value, 1 [s].
+        Time; the value at t = 0 is the :math:`0^+` value, 1 [s]
 
     Returns
     -------
@@ -533,20 +532,20 @@ def pulse_response(natural_frequency, damping_ratio, t, duration, height=1.0):
     Parameters
     ----------
     natural_frequency : array_like
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : array_like
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     t : array_like
-        Time [s].
+        Time [s]
     duration : array_like
-        Pulse duration T, > 0 [s].
+        Pulse duration T, > 0 [s]
     height : array_like, optional
-        Pulse height F, as force per unit mass [m/s²].
+        Pulse height F, as force per unit mass [m/s²]
 
     Returns
     -------
     float or numpy.ndarray
-        Displacement [m].
+        Displacement [m]
 
     Notes
     -----
@@ -586,15 +585,15 @@ def shifted_steps_response(natural_frequency, damping_ratio, t, step_times, step
     Parameters
     ----------
     natural_frequency : float
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : float
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     t : array_like
-        Time [s].
+        Time [s]
     step_times : array_like
-        1-D switching times :math:`t_i` [s].
+        1-D switching times :math:`t_i` [s]
     step_heights : array_like
-        1-D step heights :math:`F_i` (force per unit mass), as long as ``step_times`` [m/s²].
+        1-D step heights :math:`F_i` (force per unit mass), as long as ``step_times`` [m/s²]
 
     Returns
     -------
@@ -612,7 +611,7 @@ def shifted_steps_response(natural_frequency, damping_ratio, t, step_times, step
 
     References
     ----------
-    Angeles (2011), Section 2.5.4, Example 2.5.1.
+    Angeles (2011), Section 2.5.4, Eq. 2.84 and Example 2.5.1.
 
     Examples
     --------
@@ -684,7 +683,7 @@ def _foh_recursion(phi, gamma, lam, f, h, z0):
         g = forcing[:, 0].tolist()
         x = float(z0[0])
         out = [x]
-        for ak, gk in zip(a, g):
+        for ak, gk in zip(a, g, strict=True):
             x = ak * x + gk
             out.append(x)
         z[:, 0] = out
@@ -694,7 +693,7 @@ def _foh_recursion(phi, gamma, lam, f, h, z0):
     g1, g2 = forcing[:, 0].tolist(), forcing[:, 1].tolist()
     x, v = float(z0[0]), float(z0[1])
     xs, vs = [x], [v]
-    for a11, a12, a21, a22, b1, b2 in zip(p11, p12, p21, p22, g1, g2):
+    for a11, a12, a21, a22, b1, b2 in zip(p11, p12, p21, p22, g1, g2, strict=True):
         x, v = a11 * x + a12 * v + b1, a21 * x + a22 * v + b2
         xs.append(x)
         vs.append(v)
@@ -737,16 +736,16 @@ def zero_state_response(natural_frequency, damping_ratio, t, f, *, derivative: i
     Parameters
     ----------
     natural_frequency : float
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : float
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     t : array_like
-        Times [s]. For a sampled input: 1-D, strictly increasing, starting at 0.
+        Times; for a sampled input 1-D, strictly increasing and starting at 0 [s]
     f : callable or array_like
         Force per unit mass, either a callable ``f(t)`` of one float, or one sample per
-        time in ``t`` [m/s²].
+        time in ``t`` [m/s²]
     derivative : {0, 1}, optional
-        0 for the displacement [m], 1 for the velocity [m/s].
+        0 for the displacement [m], 1 for the velocity [m/s]
 
     Returns
     -------
@@ -806,19 +805,19 @@ def total_response(natural_frequency, damping_ratio, t, f, x0, v0, *, derivative
     Parameters
     ----------
     natural_frequency : float
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : float
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     t : array_like
-        Times [s]. For a sampled input: 1-D, strictly increasing, starting at 0.
+        Times; for a sampled input 1-D, strictly increasing and starting at 0 [s]
     f : callable or array_like
-        Force per unit mass: a callable ``f(t)`` or one sample per time in ``t`` [m/s²].
+        Force per unit mass: a callable ``f(t)`` or one sample per time in ``t`` [m/s²]
     x0 : float
-        Initial displacement at :math:`t = 0^-` [m].
+        Initial displacement at :math:`t = 0^-` [m]
     v0 : float
-        Initial velocity at :math:`t = 0^-` [m/s].
+        Initial velocity at :math:`t = 0^-` [m/s]
     derivative : {0, 1}, optional
-        0 for the displacement [m], 1 for the velocity [m/s].
+        0 for the displacement [m], 1 for the velocity [m/s]
 
     Returns
     -------
@@ -868,19 +867,19 @@ class StepMetrics:
     Attributes
     ----------
     final_value : float
-        Final value of the unit step response, :math:`1/\\omega_n^2` [s²].
+        Final value of the unit step response, :math:`1/\\omega_n^2` [s²]
     rise_time : float
-        Time from 10 % to 90 % of the final value [s].
+        Time from 10 % to 90 % of the final value [s]
     peak_time : float
         Time of the first maximum, :math:`\\pi/\\omega_d`; ``inf`` when
-        :math:`\\zeta \\ge 1` (no overshoot) [s].
+        :math:`\\zeta \\ge 1` (no overshoot) [s]
     overshoot : float
-        Peak overshoot, :math:`100\\,e^{-\\zeta\\pi/\\sqrt{1-\\zeta^2}}` [%].
+        Peak overshoot, :math:`100\\,e^{-\\zeta\\pi/\\sqrt{1-\\zeta^2}}` [%]
     settling_time : float
         Time after which the response stays within ``settling_band`` of the final value;
-        ``inf`` when undamped [s].
+        ``inf`` when undamped [s]
     settling_band : float
-        The band used for ``settling_time``, as a fraction of the final value [-].
+        The band used for ``settling_time``, as a fraction of the final value [-]
     """
 
     final_value: float
@@ -900,11 +899,11 @@ def step_metrics(natural_frequency, damping_ratio, *, settling_band: float = 0.0
     Parameters
     ----------
     natural_frequency : float
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : float
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     settling_band : float, optional
-        Settling band as a fraction of the final value, in (0, 1) [-].
+        Settling band as a fraction of the final value, in (0, 1) [-]
 
     Returns
     -------
@@ -1005,16 +1004,16 @@ def first_order_free_response(rate, t, x0):
     Parameters
     ----------
     rate : array_like
-        Coefficient :math:`a = 1/\tau`; negative for an unstable system [1/s].
+        Coefficient :math:`a = 1/\tau`; negative for an unstable system [1/s]
     t : array_like
-        Time; the response is zero for t < 0 [s].
+        Time; the response is zero for t < 0 [s]
     x0 : array_like
-        Initial value of the state [unit of x].
+        Initial value of the state [unit of x]
 
     Returns
     -------
     float or numpy.ndarray
-        The state at ``t`` [unit of x].
+        The state at ``t`` [unit of x]
 
     References
     ----------
@@ -1036,14 +1035,14 @@ def first_order_impulse_response(rate, t):
     Parameters
     ----------
     rate : array_like
-        Coefficient :math:`a`; any real value [1/s].
+        Coefficient :math:`a`; any real value [1/s]
     t : array_like
-        Time; :math:`h_I(0) = h_I(0^+) = 1` [s].
+        Time; :math:`h_I(0) = h_I(0^+) = 1` [s]
 
     Returns
     -------
     float or numpy.ndarray
-        Response per unit impulse [-].
+        Response per unit impulse [-]
 
     References
     ----------
@@ -1063,14 +1062,14 @@ def first_order_step_response(rate, t):
     Parameters
     ----------
     rate : array_like
-        Coefficient :math:`a`; any real value, 0 gives :math:`h_S = t` [1/s].
+        Coefficient :math:`a`; any real value, 0 gives :math:`h_S = t` [1/s]
     t : array_like
-        Time [s].
+        Time [s]
 
     Returns
     -------
     float or numpy.ndarray
-        Response per unit step [s].
+        Response per unit step [s]
 
     Notes
     -----
@@ -1094,14 +1093,14 @@ def first_order_ramp_response(rate, t):
     Parameters
     ----------
     rate : array_like
-        Coefficient :math:`a`; any real value, 0 gives :math:`h_R = t^2/2` [1/s].
+        Coefficient :math:`a`; any real value, 0 gives :math:`h_R = t^2/2` [1/s]
     t : array_like
-        Time [s].
+        Time [s]
 
     Returns
     -------
     float or numpy.ndarray
-        Response per unit ramp [s²].
+        Response per unit ramp [s²]
 
     Notes
     -----
@@ -1135,16 +1134,16 @@ def first_order_zero_state_response(rate, t, f):
     Parameters
     ----------
     rate : float
-        Coefficient :math:`a` [1/s].
+        Coefficient :math:`a` [1/s]
     t : array_like
-        Times [s]. For a sampled input: 1-D, strictly increasing, starting at 0.
+        Times; for a sampled input 1-D, strictly increasing and starting at 0 [s]
     f : callable or array_like
-        Input, a callable ``f(t)`` or one sample per time in ``t`` [unit of x / s].
+        Input, a callable ``f(t)`` or one sample per time in ``t`` [unit of x / s]
 
     Returns
     -------
     float or numpy.ndarray
-        The state at the times ``t`` [unit of x].
+        The state at the times ``t`` [unit of x]
 
     Notes
     -----
@@ -1173,18 +1172,18 @@ def first_order_total_response(rate, t, f, x0):
     Parameters
     ----------
     rate : float
-        Coefficient :math:`a` [1/s].
+        Coefficient :math:`a` [1/s]
     t : array_like
-        Times [s]. For a sampled input: 1-D, strictly increasing, starting at 0.
+        Times; for a sampled input 1-D, strictly increasing and starting at 0 [s]
     f : callable or array_like
-        Input, a callable ``f(t)`` or one sample per time in ``t`` [unit of x / s].
+        Input, a callable ``f(t)`` or one sample per time in ``t`` [unit of x / s]
     x0 : float
-        Initial state [unit of x].
+        Initial state [unit of x]
 
     Returns
     -------
     float or numpy.ndarray
-        The state at the times ``t`` [unit of x].
+        The state at the times ``t`` [unit of x]
 
     Notes
     -----

@@ -108,11 +108,11 @@ class SecondOrderSystem:
         Parameters
         ----------
         natural_frequency : float
-            Undamped natural frequency, > 0 [rad/s].
+            Undamped natural frequency, > 0 [rad/s]
         damping_ratio : float
-            Damping ratio, >= 0 [-].
+            Damping ratio, >= 0 [-]
         mass : float, optional
-            Mass, > 0 [kg].
+            Mass, > 0 [kg]
 
         Returns
         -------
@@ -257,7 +257,7 @@ class SecondOrderSystem:
 
     def ss(self, output: Output | Sequence[Output] = "displacement", *,
            normalized: bool = False, name: str | None = None):
-        """State-space model with states ``x`` [m] and ``v`` [m/s].
+        """State-space model with states ``x`` [m] and ``v`` [m/s]
 
         Parameters
         ----------
@@ -311,16 +311,11 @@ class SecondOrderSystem:
 
         Examples
         --------
-        >>> print(SecondOrderSystem(1.0, 0.4, 4.0).tf())  # doctest: +ELLIPSIS
-        <TransferFunction>: ...
-        Inputs (1): ['F']
-        Outputs (1): ['x']
-        <BLANKLINE>
-        <BLANKLINE>
-                1
-          -------------
-          s^2 + 0.4 s + 4
-        <BLANKLINE>
+        >>> g = SecondOrderSystem(1.0, 0.4, 4.0).tf("velocity")
+        >>> g.input_labels, g.output_labels
+        (['F'], ['v'])
+        >>> g.num[0][0], g.den[0][0]
+        (array([1., 0.]), array([1. , 0.4, 4. ]))
         """
         import control as ct
 
@@ -344,7 +339,7 @@ class SecondOrderSystem:
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         """
         return sdof.transition_matrix(*self._wz(), t)
 
@@ -354,53 +349,53 @@ class SecondOrderSystem:
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         x0 : array_like
-            Initial displacement [m].
+            Initial displacement [m]
         v0 : array_like
-            Initial velocity [m/s].
+            Initial velocity [m/s]
         derivative : {0, 1}, optional
-            0 for displacement [m], 1 for velocity [m/s].
+            0 for displacement [m], 1 for velocity [m/s]
         """
         return sdof.free_response(*self._wz(), t, x0, v0, derivative=derivative)
 
     def impulse_response(self, t):
-        """Displacement per unit impulse of force, :math:`j_I(t)/m` [m/(N·s)].
+        """Displacement per unit impulse of force, :math:`j_I(t)/m` [m/(N·s)]
 
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         """
         return sdof.impulse_response(*self._wz(), t) / self._mass
 
     def step_response(self, t):
-        """Displacement per unit step of force, :math:`j_S(t)/m`; tends to 1/k [m/N].
+        """Displacement per unit step of force, :math:`j_S(t)/m`; tends to 1/k [m/N]
 
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         """
         return sdof.step_response(*self._wz(), t) / self._mass
 
     def ramp_response(self, t):
-        """Displacement per unit ramp of force, :math:`j_R(t)/m` [m/(N/s)].
+        """Displacement per unit ramp of force, :math:`j_R(t)/m` [m/(N/s)]
 
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         """
         return sdof.ramp_response(*self._wz(), t) / self._mass
 
     def doublet_response(self, t):
-        """Displacement per unit doublet of force, :math:`j_D(t)/m` [m/(N·s²)].
+        """Displacement per unit doublet of force, :math:`j_D(t)/m` [m/(N·s²)]
 
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         """
         return sdof.doublet_response(*self._wz(), t) / self._mass
 
@@ -410,15 +405,15 @@ class SecondOrderSystem:
         Parameters
         ----------
         t : array_like
-            Times [s]; for sampled force: 1-D, increasing, from 0.
+            Times; for a sampled force 1-D, increasing, from 0 [s]
         force : callable or array_like
-            Applied force, callable ``force(t)`` or one sample per time [N].
+            Applied force, callable ``force(t)`` or one sample per time [N]
         x0 : float, optional
-            Initial displacement [m].
+            Initial displacement [m]
         v0 : float, optional
-            Initial velocity [m/s].
+            Initial velocity [m/s]
         derivative : {0, 1}, optional
-            0 for displacement [m], 1 for velocity [m/s].
+            0 for displacement [m], 1 for velocity [m/s]
         """
         m = self._mass
         f = (lambda s: force(s) / m) if callable(force) else _v.real(force, "force") / m
@@ -430,12 +425,12 @@ class SecondOrderSystem:
         Parameters
         ----------
         settling_band : float, optional
-            Settling band as a fraction of the final value [-].
+            Settling band as a fraction of the final value [-]
 
         Returns
         -------
         StepMetrics
-            With ``final_value`` rescaled to the force input, 1/k [m/N].
+            With ``final_value`` rescaled to the force input, 1/k [m/N]
         """
         metrics = sdof.step_metrics(*self._wz(), settling_band=settling_band)
         d = metrics.to_dict()
@@ -449,9 +444,9 @@ class FirstOrderSystem:
     Parameters
     ----------
     rate : float
-        Coefficient :math:`a = 1/\tau`; positive when stable, negative when unstable [1/s].
+        Coefficient :math:`a = 1/\tau`; positive when stable, negative when unstable [1/s]
     input_gain : float, optional
-        Input gain b, non-zero [unit of x / (s · unit of u)].
+        Input gain b, non-zero [unit of x / (s · unit of u)]
 
     Examples
     --------
@@ -478,9 +473,9 @@ class FirstOrderSystem:
         Parameters
         ----------
         time_constant : float
-            Time constant, > 0 [s].
+            Time constant, > 0 [s]
         input_gain : float, optional
-            Input gain b [unit of x / (s · unit of u)].
+            Input gain b [unit of x / (s · unit of u)]
         """
         tau = _v.scalar(time_constant, "time_constant", _v.positive)
         return cls(1.0 / tau, input_gain=input_gain)
@@ -492,9 +487,9 @@ class FirstOrderSystem:
         Parameters
         ----------
         mass : float
-            Mass, > 0 [kg].
+            Mass, > 0 [kg]
         damping : float
-            Damping coefficient, > 0 [N·s/m].
+            Damping coefficient, > 0 [N·s/m]
         """
         m = _v.scalar(mass, "mass", _v.positive)
         c = _v.scalar(damping, "damping", _v.positive)
@@ -507,9 +502,9 @@ class FirstOrderSystem:
         Parameters
         ----------
         damping : float
-            Damping coefficient, > 0 [N·s/m].
+            Damping coefficient, > 0 [N·s/m]
         stiffness : float
-            Stiffness, > 0 [N/m].
+            Stiffness, > 0 [N/m]
         """
         c = _v.scalar(damping, "damping", _v.positive)
         k = _v.scalar(stiffness, "stiffness", _v.positive)
@@ -604,9 +599,9 @@ class FirstOrderSystem:
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         x0 : array_like
-            Initial state [unit of x].
+            Initial state [unit of x]
         """
         return sdof.first_order_free_response(self._rate, t, x0)
 
@@ -616,7 +611,7 @@ class FirstOrderSystem:
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         """
         return self._gain * sdof.first_order_impulse_response(self._rate, t)
 
@@ -626,7 +621,7 @@ class FirstOrderSystem:
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         """
         return self._gain * sdof.first_order_step_response(self._rate, t)
 
@@ -636,7 +631,7 @@ class FirstOrderSystem:
         Parameters
         ----------
         t : array_like
-            Time [s].
+            Time [s]
         """
         return self._gain * sdof.first_order_ramp_response(self._rate, t)
 
@@ -646,11 +641,11 @@ class FirstOrderSystem:
         Parameters
         ----------
         t : array_like
-            Times [s]; for a sampled input: 1-D, increasing, from 0.
+            Times; for a sampled input 1-D, increasing, from 0 [s]
         u : callable or array_like
-            Input, callable ``u(t)`` or one sample per time [unit of u].
+            Input, callable ``u(t)`` or one sample per time [unit of u]
         x0 : float, optional
-            Initial state [unit of x].
+            Initial state [unit of x]
         """
         b = self._gain
         f = (lambda s: b * u(s)) if callable(u) else b * _v.real(u, "u")

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize
 
-from . import identify, sdof
+from . import identify
 from .systems import SecondOrderSystem
 
 __all__ = ["LandingGearStudy", "landing_gear_study", "run_tour"]
@@ -44,13 +44,13 @@ def landing_gear_study(weight=1.0e6, damped_frequency_hz=1.0, peak_ratio=20.0,
     Parameters
     ----------
     weight : float, optional
-        Weight carried by the gear [N].
+        Weight carried by the gear [N]
     damped_frequency_hz : float, optional
-        Damped natural frequency of the bounce [Hz].
+        Damped natural frequency of the bounce [Hz]
     peak_ratio : float, optional
-        Ratio of two successive peaks of the free decay [-].
+        Ratio of two successive peaks of the free decay [-]
     touchdown_velocity : float, optional
-        Sink speed at touchdown [m/s].
+        Sink speed at touchdown [m/s]
 
     Returns
     -------

@@ -52,17 +52,17 @@ def unit_response(kind, wn, zeta, t):
         if t < 0:
             return mp.mpf(0)
         if kind == "impulse":
-            g = lambda l: mp.exp(l * t)  # noqa: E731
-            gp = lambda l: t * mp.exp(l * t)  # noqa: E731
+            g = lambda lam: mp.exp(lam * t)  # noqa: E731
+            gp = lambda lam: t * mp.exp(lam * t)  # noqa: E731
         elif kind == "doublet":
-            g = lambda l: l * mp.exp(l * t)  # noqa: E731
-            gp = lambda l: (1 + l * t) * mp.exp(l * t)  # noqa: E731
+            g = lambda lam: lam * mp.exp(lam * t)  # noqa: E731
+            gp = lambda lam: (1 + lam * t) * mp.exp(lam * t)  # noqa: E731
         elif kind == "step":  # L^-1 1/(s (s - l)) = (e^{lt} - 1)/l
-            g = lambda l: mp.expm1(l * t) / l  # noqa: E731
-            gp = lambda l: (t * mp.exp(l * t) * l - mp.expm1(l * t)) / (l * l)  # noqa: E731
+            g = lambda lam: mp.expm1(lam * t) / lam  # noqa: E731
+            gp = lambda lam: (t * mp.exp(lam * t) * lam - mp.expm1(lam * t)) / (lam * lam)  # noqa: E731
         elif kind == "ramp":  # L^-1 1/(s^2 (s - l)) = (e^{lt} - 1 - lt)/l^2
-            g = lambda l: (mp.expm1(l * t) - l * t) / (l * l)  # noqa: E731
-            gp = lambda l: mp.diff(g, l)  # noqa: E731
+            g = lambda lam: (mp.expm1(lam * t) - lam * t) / (lam * lam)  # noqa: E731
+            gp = lambda lam: mp.diff(g, lam)  # noqa: E731
         else:
             raise ValueError(kind)
         return _dd(g, gp, wn, zeta)

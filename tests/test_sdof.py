@@ -434,7 +434,7 @@ def test_pulse_equals_shifted_steps_and_mpmath(zeta):
     x = sdof.pulse_response(wn, zeta, t, T, F)
     y = sdof.shifted_steps_response(wn, zeta, t, [0.0, T], [F, -F])
     np.testing.assert_allclose(x, y, rtol=1e-13, atol=1e-16)
-    for tk, xk in zip(t, x):
+    for tk, xk in zip(t, x, strict=True):
         exact = F * (mpref.unit_response("step", wn, zeta, tk) -
                      mpref.unit_response("step", wn, zeta, tk - T))
         assert xk == pytest.approx(float(exact), rel=1e-12, abs=1e-17)

@@ -1,0 +1,114 @@
+"""The mechlti command line, run as a user runs it (in a subprocess)."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from mechlti import __version__
+
+
+def run(*args, cwd=None):
+    env = dict(os.environ, MPLBACKEND="Agg")
+    return subprocess.run([sys.executable, "-m", "mechlti", *args], capture_output=True,
+                          text=True, cwd=cwd, env=env, timeout=300)
+
+
+def test_version_and_help():
+    r = run("--version")
+    assert r.returncode == 0 and r.stdout.strip() == f"mechlti {__version__}"
+    r = run("--help")
+    assert r.returncode == 0 and "tour" in r.stdout and "sdof" in r.stdout
+    r = run("sdof", "--help")
+    assert r.returncode == 0 and "--stiffness" in r.stdout
+
+
+def test_console_script_is_installed():
+    # pip puts the script beside the interpreter that installed the package
+    exe = shutil.which("mechlti", path=os.pathsep.join([os.path.dirname(sys.executable),
+                                                         os.environ.get("PATH", "")]))
+    if exe is None:
+        pytest.fail("the mechlti console script is not on PATH: install the package first")
+    r = subprocess.run([exe, "--version"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and __version__ in r.stdout
+
+
+def test_sdof_text_output():
+    r = run("sdof", "--mass", "1", "--damping", "0.4", "--stiffness", "4")
+    assert r.returncode == 0, r.stderr
+    lines = dict(line.split("  ", 1) for line in r.stdout.splitlines())
+    values = {k.strip(): v.strip() for k, v in lines.items()}
+    assert values["natural frequency"] == "2 rad/s"
+    assert values["damping ratio"] == "0.1"
+    assert values["regime"] == "underdamped"
+    assert values["logarithmic decrement"] == "0.631484"
+    assert values["step: overshoot"] == "72.9248 %"
+
+
+def test_sdof_json_and_overdamped():
+    r = run("sdof", "--mass", "1", "--damping", "5", "--stiffness", "1", "--json")
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert data["regime"] == "overdamped"
+    assert data["damping_ratio"] == 2.5
+    assert data["damped_frequency"] is None  # nan: no damped frequency
+    assert data["logarithmic_decrement"] == "inf"
+    assert data["step"]["peak_time"] == "inf" and data["step"]["overshoot"] == 0.0
+
+
+def test_sdof_plot_writes_png(tmp_path):
+    target = tmp_path / "resp.png"
+    r = run("sdof", "--mass", "2", "--damping", "1", "--stiffness", "30", "--plot", str(target))
+    assert r.returncode == 0, r.stderr
+    assert target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert sorted(os.listdir(tmp_path)) == ["resp.png"]  # no temporary file left behind
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["sdof", "--mass", "-1", "--damping", "0", "--stiffness", "1"],
+         "mechlti: error: mass must be finite and > 0; got -1.0"),
+        (["sdof", "--mass", "1", "--damping", "nan", "--stiffness", "1"],
+         "mechlti: error: damping must be finite and >= 0; got nan"),
+        (["sdof", "--mass", "one", "--damping", "0", "--stiffness", "1"],
+         "mechlti: error: argument --mass: invalid float value: 'one' (see 'mechlti --help')"),
+        (["sdof", "--mass", "1"],
+         "mechlti: error: the following arguments are required: --damping, --stiffness "
+         "(see 'mechlti --help')"),
+        (["frobnicate"], "mechlti: error: argument COMMAND: invalid choice: 'frobnicate'"),
+        (["sdof", "--mass", "1", "--damping", "0", "--stiffness", "1", "--plot", "out.pdf"],
+         "mechlti: error: --plot must name a .png file; got 'out.pdf'"),
+    ],
+)
+def test_bad_arguments_one_line_no_traceback(args, message, tmp_path):
+    r = run(*args, cwd=tmp_path)
+    assert r.returncode != 0
+    assert r.stdout == ""
+    assert r.stderr.count("\n") == 1 and "Traceback" not in r.stderr
+    assert r.stderr.startswith(message)
+    assert os.listdir(tmp_path) == []  # nothing written
+
+
+def test_plot_into_missing_folder_leaves_nothing(tmp_path):
+    target = tmp_path / "nowhere" / "x.png"
+    r = run("sdof", "--mass", "1", "--damping", "0", "--stiffness", "1", "--plot", str(target),
+            cwd=tmp_path)
+    assert r.returncode != 0 and "does not exist" in r.stderr and r.stderr.count("\n") == 1
+    assert os.listdir(tmp_path) == []
+
+
+def test_tour_prints_study_and_writes_figures(tmp_path):
+    r = run("tour", "--output-dir", "figs", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert "landing-gear design (Angeles, Example 2.3.2)" in r.stdout
+    assert "6636" in r.stdout  # the peak ground force in kN
+    files = sorted(os.listdir(tmp_path / "figs"))
+    assert files == sorted(["landing_gear_touchdown.png", "landing_gear_responses.png",
+                            "fig_2_22_impulse.png", "fig_2_31_doublet.png",
+                            "fig_2_32_step.png"])
+    for name in files:
+        assert (tmp_path / "figs" / name).read_bytes()[:4] == b"\x89PNG"

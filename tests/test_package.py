@@ -1,0 +1,89 @@
+"""Package hygiene: a light, quiet import; documented parameters with units."""
+
+import inspect
+import re
+import subprocess
+import sys
+
+import pytest
+
+import mechlti
+from mechlti import identify, plotting, sdof, systems
+
+
+def test_import_is_light_quiet_and_pure():
+    # reading rcParams resolves the backend, which imports pyplot: check the modules
+    # first, then the rcParams
+    code = (
+        "import sys, matplotlib\n"
+        "import mechlti\n"
+        "heavy = [m for m in ('sympy', 'control', 'matplotlib.pyplot') if m in sys.modules]\n"
+        "print(heavy)\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == "[]\n" and r.stderr == ""
+    r = subprocess.run([sys.executable, "-c", "import mechlti"], capture_output=True, text=True,
+                       timeout=120)
+    assert r.stdout == "" and r.stderr == ""
+    code = (
+        "import matplotlib\n"
+        "def rc():\n"  # all settings but the lazily resolved backend
+        "    return {k: v for k, v in matplotlib.rcParams.items() if k != 'backend'}\n"
+        "before = rc()\n"
+        "import mechlti, mechlti.plotting, mechlti.tour\n"
+        "assert rc() == before, 'rcParams changed'\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stdout == "" and r.stderr == "", r.stderr
+
+
+def test_plotting_leaves_global_state_alone():
+    import matplotlib
+
+    before = dict.copy(matplotlib.rcParams)
+    lines = plotting.plot_time_responses(mechlti.SecondOrderSystem(1, 0.3, 9))
+    assert set(lines) == {"free", "impulse", "step"}
+    assert all(line.get_xdata().size == 1001 for line in lines.values())
+    assert dict.copy(matplotlib.rcParams) == before
+    family = plotting.plot_unit_family("step", 2.0, [0.1, 1.0, 3.0], [0, 1, 2])
+    assert len(family) == 3 and family[0].axes is family[2].axes
+    with pytest.raises(ValueError, match=r"kind must be one of \('impulse', 'step', 'ramp', "
+                                         r"'doublet'\); got 'jerk'"):
+        plotting.plot_unit_family("jerk", 2.0, [0.1], [0, 1])
+
+
+PUBLIC = [getattr(sdof, n) for n in sdof.__all__ if inspect.isfunction(getattr(sdof, n))]
+PUBLIC += [getattr(identify, n) for n in identify.__all__]
+PUBLIC += [getattr(plotting, n) for n in plotting.__all__]
+for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem):
+    PUBLIC += [m for n, m in vars(cls).items() if not n.startswith("_")
+               and (inspect.isfunction(m) or isinstance(m, classmethod))]
+
+# parameters whose description need not end with a unit: options and objects
+NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system", "ax",
+           "axes", "kind", "echo", "figure", "path", "nrows", "sharex", "f", "u", "force",
+           "x0", "v0"}
+
+
+def _params(func):
+    func = func.__func__ if isinstance(func, classmethod) else func
+    return [p for p in inspect.signature(func).parameters if p not in ("self", "cls")]
+
+
+@pytest.mark.parametrize("func", PUBLIC, ids=lambda f: getattr(f, "__qualname__", str(f)))
+def test_every_parameter_documented_with_unit(func):
+    doc = inspect.getdoc(func.__func__ if isinstance(func, classmethod) else func) or ""
+    for name in _params(func):
+        m = re.search(rf"^{name} : .*\n((?:    .*\n?)+)", doc, flags=re.M)
+        assert m, f"{func.__qualname__}: parameter {name!r} is not documented"
+        text = " ".join(m.group(1).split())
+        if name not in NO_UNIT:
+            assert text.endswith("]"), f"{func.__qualname__}: {name!r} lacks its [unit]"
+
+
+def test_sdof_docstrings_cite_equations():
+    for name in sdof.__all__:
+        obj = getattr(sdof, name)
+        if inspect.isfunction(obj) and name != "step_metrics":
+            assert re.search(r"Eqs?\. ?2\.\d+|Ex(ample)?\. ?2\.\d", obj.__doc__), name
