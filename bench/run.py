@@ -1,0 +1,158 @@
+"""mechlti benchmarks: each case against its baseline, in the same run.
+
+    python bench/run.py [--quick] [--json out.json] [--case NAME ...]
+
+Each case prints one line: the mechlti time and the baseline time (medians of several
+repeats), their ratio (baseline / mechlti: > 1 means mechlti is faster) and the largest
+difference between the two results. The machine is shared and noisy: read the ratios,
+not the absolute times. ``--quick`` keeps the whole run under a minute.
+
+Add a case by writing a function ``case_<name>(mode)`` decorated with ``@case`` that
+returns a :class:`Result`; ``mode`` is "full", "quick" or "smoke" (the test suite's
+tiny run, which checks that the case still works).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+CASES = {}
+
+
+@dataclass
+class Result:
+    name: str
+    mechlti_seconds: float
+    baseline_seconds: float
+    baseline: str
+    max_difference: float
+    target_ratio: float
+    notes: list[str] = field(default_factory=list)
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def ratio(self) -> float:
+        return self.baseline_seconds / self.mechlti_seconds
+
+    @property
+    def meets_target(self) -> bool:
+        return self.ratio >= self.target_ratio
+
+    def line(self) -> str:
+        flag = "ok" if self.meets_target else "BELOW TARGET"
+        return (f"{self.name:<28} mechlti {self.mechlti_seconds:10.4g} s   baseline "
+                f"{self.baseline_seconds:10.4g} s   ratio {self.ratio:9.1f}x "
+                f"(target {self.target_ratio:g}x, {flag})   max|diff| {self.max_difference:.2e}")
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["ratio"] = self.ratio
+        d["meets_target"] = self.meets_target
+        return d
+
+
+def case(func):
+    CASES[func.__name__.removeprefix("case_")] = func
+    return func
+
+
+def median_time(func, repeats: int) -> float:
+    """Median wall time of ``repeats`` calls (after one warm-up call)."""
+    func()
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        func()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+# ---------------------------------------------------------------------------------------
+
+
+@case
+def case_transition_matrix(mode: str) -> Result:
+    """sdof.transition_matrix on 10^6 times against a loop of scipy.linalg.expm."""
+    import mpmath as mp
+    from scipy import linalg
+
+    from mechlti import sdof
+
+    wn, zeta = 10.0, 0.1
+    n = {"full": 10**6, "quick": 10**6, "smoke": 10**4}[mode]
+    n_loop = {"full": 10**5, "quick": 10**4, "smoke": 200}[mode]
+    repeats = {"full": 7, "quick": 3, "smoke": 1}[mode]
+    t = np.linspace(0.0, 20.0, n)  # omega_n t up to 200
+    A = np.array([[0.0, 1.0], [-(wn**2), -2 * zeta * wn]])
+
+    mech = median_time(lambda: sdof.transition_matrix(wn, zeta, t), repeats)
+    sub = t[:: n // n_loop][:n_loop]
+
+    def loop():
+        return np.array([linalg.expm(A * tk) for tk in sub])
+
+    base = median_time(loop, max(1, repeats // 2)) * (n / sub.size)
+    ours_sub = sdof.transition_matrix(wn, zeta, sub)
+    theirs = loop()
+    diff = float(np.max(np.abs(ours_sub - theirs)))
+
+    # accuracy of both against 50-digit mpmath on a subsample
+    check = sub[:: max(1, sub.size // 100)]
+    err_ours, err_expm = 0.0, 0.0
+    with mp.workdps(50):
+        Am = mp.matrix(A.tolist())
+        for tk in check:
+            ref = np.array(mp.expm(Am * mp.mpf(tk)).tolist(), dtype=float)
+            scale = np.exp(-zeta * wn * tk) * np.array([[1, 1 / wn], [wn, 1]])
+            err_ours = max(err_ours, float(np.max(np.abs(
+                sdof.transition_matrix(wn, zeta, tk) - ref) / scale)))
+            err_expm = max(err_expm, float(np.max(np.abs(linalg.expm(A * tk) - ref) / scale)))
+    notes = [f"{n:,} time points; the expm loop ran on {sub.size:,} of them and its time was "
+             f"scaled by {n / sub.size:g}",
+             f"error against 50-digit mpmath on {check.size} times, on the decay envelope: "
+             f"closed form {err_ours:.1e}, expm {err_expm:.1e} "
+             f"({'closed form more accurate' if err_ours <= err_expm else 'EXPM MORE ACCURATE'})"]
+    return Result("transition_matrix", mech, base, "scipy.linalg.expm loop", diff, 50.0,
+                  notes, {"error_closed_form": err_ours, "error_expm": err_expm,
+                          "n": n, "n_baseline": int(sub.size)})
+
+
+# ---------------------------------------------------------------------------------------
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="a run of under a minute")
+    parser.add_argument("--json", metavar="PATH", help="also write the results as JSON")
+    parser.add_argument("--case", action="append", choices=sorted(CASES), help="run only these")
+    args = parser.parse_args(argv)
+    mode = "quick" if args.quick else "full"
+    results = []
+    for name in args.case or list(CASES):
+        result = CASES[name](mode)
+        results.append(result)
+        print(result.line())
+        for note in result.notes:
+            print(f"    {note}")
+        sys.stdout.flush()
+    if args.json:
+        import os
+        import tempfile
+
+        folder = os.path.dirname(os.path.abspath(args.json))
+        fd, tmp = tempfile.mkstemp(dir=folder, suffix=".json")
+        with os.fdopen(fd, "w") as fh:
+            json.dump({"mode": mode, "cases": [r.to_dict() for r in results]}, fh, indent=2)
+        os.replace(tmp, args.json)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
