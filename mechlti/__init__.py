@@ -4,6 +4,10 @@ Modules
 -------
 sdof
     Closed-form time responses of first- and second-order systems (Angeles, Ch. 2).
+harmonic
+    Harmonic response, magnification factors, transmissibility (Section 2.7).
+instruments
+    Accelerometer, seismograph, velocity meter and isolator design (Section 2.7.7).
 identify
     Damping identification (logarithmic decrement).
 systems
@@ -16,9 +20,17 @@ Importing mechlti imports numpy and scipy only: python-control and matplotlib lo
 when a function needs them, sympy never at import.
 """
 
-from . import identify, sdof
+from . import harmonic, identify, instruments, sdof
 from .systems import FirstOrderSystem, SecondOrderSystem
 
 __version__ = "0.1.0"
 
-__all__ = ["SecondOrderSystem", "FirstOrderSystem", "sdof", "identify", "__version__"]
+__all__ = [
+    "SecondOrderSystem",
+    "FirstOrderSystem",
+    "sdof",
+    "harmonic",
+    "instruments",
+    "identify",
+    "__version__",
+]

@@ -328,6 +328,91 @@ class SecondOrderSystem:
         return ct.tf(num, [[den] for _ in names], inputs=["f" if normalized else "F"],
                      outputs=[_SIGNAL[n] for n in names], **kw)
 
+    def transmissibility_tf(self, kind: Literal["force", "motion"] = "force", *,
+                            name: str | None = None):
+        """Transmissibility as a transfer function, :math:`(cs + k)/(ms^2 + cs + k)`.
+
+        Parameters
+        ----------
+        kind : {"force", "motion"}, optional
+            ``"force"``: applied force ``F`` to the force transmitted to the base ``F_T``
+            (Eq. 2.163); ``"motion"``: base displacement ``y`` to mass displacement ``x``
+            (Eq. 2.169). The two transfer functions are the same; only the signal names
+            differ.
+        name : str, optional
+            Name of the python-control system.
+
+        Returns
+        -------
+        control.TransferFunction
+            Its magnitude on the imaginary axis is :func:`mechlti.harmonic.transmissibility`.
+
+        Examples
+        --------
+        >>> import control as ct, numpy as np
+        >>> s = SecondOrderSystem(1.0, 0.6, 9.0)
+        >>> g = s.transmissibility_tf()
+        >>> round(float(np.abs(g(1j * 3.0 * np.sqrt(2)))), 12)
+        1.0
+        """
+        import control as ct
+
+        if kind not in ("force", "motion"):
+            raise ValueError(f"kind must be 'force' or 'motion'; got {kind!r}")
+        m, c, k = self._mass, self._damping, self._stiffness
+        io = {"force": (["F"], ["F_T"]), "motion": (["y"], ["x"])}[kind]
+        kw = {} if name is None else {"name": name}
+        return ct.tf([c, k], [m, c, k], inputs=io[0], outputs=io[1], **kw)
+
+    # ---- harmonic response (thin: see mechlti.harmonic) -----------------------------------
+
+    def frequency_ratio(self, frequency):
+        """:math:`r = \\omega/\\omega_n`.
+
+        Parameters
+        ----------
+        frequency : array_like
+            Angular frequency [rad/s].
+        """
+        w = _v.nonnegative(frequency, "frequency")
+        return _v.finish(w / self.natural_frequency, w)
+
+    def magnification_factor(self, frequency_ratio):
+        """:func:`mechlti.harmonic.magnification_factor` at this damping ratio.
+
+        Parameters
+        ----------
+        frequency_ratio : array_like
+            :math:`\\omega/\\omega_n` [-].
+        """
+        from . import harmonic
+
+        return harmonic.magnification_factor(frequency_ratio, self.damping_ratio)
+
+    def phase_angle(self, frequency_ratio):
+        """:func:`mechlti.harmonic.phase_angle` at this damping ratio [rad].
+
+        Parameters
+        ----------
+        frequency_ratio : array_like
+            :math:`\\omega/\\omega_n` [-].
+        """
+        from . import harmonic
+
+        return harmonic.phase_angle(frequency_ratio, self.damping_ratio)
+
+    def transmissibility(self, frequency_ratio):
+        """:func:`mechlti.harmonic.transmissibility` at this damping ratio.
+
+        Parameters
+        ----------
+        frequency_ratio : array_like
+            :math:`\\omega/\\omega_n` [-].
+        """
+        from . import harmonic
+
+        return harmonic.transmissibility(frequency_ratio, self.damping_ratio)
+
     # ---- closed-form responses (force input) ---------------------------------------------
 
     def _wz(self):
