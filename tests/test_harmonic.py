@@ -137,7 +137,8 @@ def test_undamped_edges():
     import mpmath as mp
 
     r = 1 + 1e-9
-    exact = 1 / (mp.mpf(r) ** 2 - 1)  # 50 digits: the double r, squared exactly
+    with mp.workdps(50):  # the double r, squared exactly
+        exact = 1 / (mp.mpf(r) ** 2 - 1)
     assert harmonic.magnification_factor(r, 0.0) == pytest.approx(float(exact), rel=1e-12)
 
 
