@@ -476,7 +476,7 @@ def _best_low_pass_zeta(eps: float, phase: float | None) -> float:
         return z_amp
     # below z_amp the amplitude edge rises with zeta and the phase edge falls: they cross once
     return optimize.brentq(lambda z: _amplitude_ratio(z, eps) - _phase_ratio(z, phase),
-                           0.0, z_amp, xtol=1e-15, rtol=4.5e-16)
+                           0.0, z_amp, xtol=1e-15, rtol=1e-15)
 
 
 def design_accelerometer(max_frequency, amplitude_error, *, damping_ratio=None, mass=None,
