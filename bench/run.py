@@ -124,6 +124,37 @@ def case_transition_matrix(mode: str) -> Result:
                           "n": n, "n_baseline": int(sub.size)})
 
 
+@case
+def case_magnification_sweep(mode: str) -> Result:
+    """harmonic.magnification_factor on 1,000 zeta x 10,000 r against control.frequency_response."""
+    import control as ct
+
+    from mechlti import harmonic
+
+    nz, nr = {"full": (1000, 10000), "quick": (1000, 10000), "smoke": (20, 500)}[mode]
+    n_loop = {"full": 1000, "quick": 200, "smoke": 20}[mode]
+    repeats = {"full": 7, "quick": 5, "smoke": 1}[mode]
+    zetas = np.linspace(0.001, 2.0, nz)
+    r = np.logspace(-2, 2, nr)
+    mech = median_time(lambda: harmonic.magnification_factor(r[np.newaxis, :],
+                                                             zetas[:, np.newaxis]), repeats)
+    sub = zetas[:: nz // n_loop][:n_loop]
+
+    def loop():
+        # omega_n = 1, so the frequency ratio is the frequency
+        return np.array([np.abs(ct.frequency_response(ct.tf([1.0], [1.0, 2.0 * z, 1.0]),
+                                                      r).complex) for z in sub])
+
+    base = median_time(loop, max(1, repeats // 2)) * (nz / sub.size)
+    ours = harmonic.magnification_factor(r[np.newaxis, :], sub[:, np.newaxis])
+    rel = float(np.max(np.abs(ours - loop()) / np.abs(ours)))
+    notes = [f"{nz:,} damping ratios x {nr:,} frequency ratios; the control loop ran on "
+             f"{sub.size} damping ratios and its time was scaled by {nz / sub.size:g}",
+             f"largest relative difference {rel:.1e}"]
+    return Result("magnification_sweep", mech, base, "control.frequency_response loop", rel,
+                  200.0, notes, {"n_zeta": nz, "n_ratio": nr, "n_baseline": int(sub.size)})
+
+
 # ---------------------------------------------------------------------------------------
 
 

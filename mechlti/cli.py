@@ -53,6 +53,50 @@ def _build_parser() -> argparse.ArgumentParser:
     s.add_argument("--plot", metavar="FILE.png",
                    help="write free, impulse and step response plots to this PNG file")
     s.add_argument("--json", action="store_true", help="print the results as JSON")
+
+    d = sub.add_parser("design", help="design an instrument or an isolator from a specification",
+                       description="Design an accelerometer, seismograph, velocity meter or "
+                       "vibration isolator from a specification (Section 2.7.7).")
+    kinds = d.add_subparsers(dest="kind", metavar="KIND", parser_class=_Parser, required=True)
+
+    def common(p, *, instrument=True):
+        p.add_argument("--hz", action="store_true",
+                       help="frequencies are given in Hz (default: rad/s)")
+        if instrument:
+            p.add_argument("--amplitude-error", type=float, required=True, metavar="E",
+                           help="largest fractional amplitude error, in (0, 1)")
+            p.add_argument("--phase-error-deg", type=float, metavar="DEG",
+                           help="largest phase error [deg]")
+            p.add_argument("--damping-ratio", type=float, metavar="Z",
+                           help="damping ratio (default: the best for the tolerance)")
+            p.add_argument("--mass", type=float, metavar="M",
+                           help="seismic mass [kg], to get stiffness and damping")
+        p.add_argument("--plot", metavar="FILE.png", help="write the design's Bode plot")
+        p.add_argument("--json", action="store_true", help="print the design as JSON")
+
+    a = kinds.add_parser("accelerometer", help="flat reading from 0 up to a frequency")
+    a.add_argument("--max-frequency", type=float, required=True, metavar="W",
+                   help="highest frequency to measure")
+    common(a)
+    g = kinds.add_parser("seismograph", help="flat reading above a frequency")
+    g.add_argument("--min-frequency", type=float, required=True, metavar="W",
+                   help="lowest frequency to measure")
+    common(g)
+    v = kinds.add_parser("velocity-meter", help="flat reading over a band")
+    v.add_argument("--min-frequency", type=float, required=True, metavar="W",
+                   help="lowest frequency to measure")
+    v.add_argument("--max-frequency", type=float, required=True, metavar="W",
+                   help="highest frequency to measure")
+    common(v)
+    i = kinds.add_parser("isolator", help="transmissibility bound at an excitation frequency")
+    i.add_argument("--excitation-frequency", type=float, required=True, metavar="W",
+                   help="lowest disturbing frequency")
+    i.add_argument("--max-transmissibility", type=float, required=True, metavar="T",
+                   help="largest admissible transmissibility, in (0, 1)")
+    i.add_argument("--mass", type=float, required=True, metavar="M", help="isolated mass [kg]")
+    i.add_argument("--damping-ratio", type=float, default=0.1, metavar="Z",
+                   help="damping ratio of the mount (default: %(default)s)")
+    common(i, instrument=False)
     return parser
 
 
@@ -106,6 +150,53 @@ def _sdof(args) -> int:
     return 0
 
 
+def _design(args) -> int:
+    from . import instruments
+
+    if args.plot is not None:
+        _check_png_target(args.plot)
+    unit = 2 * math.pi if args.hz else 1.0
+    if args.kind == "isolator":
+        design = instruments.design_isolator(
+            args.excitation_frequency * unit, args.max_transmissibility, args.mass,
+            damping_ratio=args.damping_ratio)
+    else:
+        phase = None if args.phase_error_deg is None else math.radians(args.phase_error_deg)
+        kw = {"damping_ratio": args.damping_ratio, "mass": args.mass, "phase_error": phase}
+        if args.kind == "accelerometer":
+            design = instruments.design_accelerometer(args.max_frequency * unit,
+                                                      args.amplitude_error, **kw)
+        elif args.kind == "seismograph":
+            design = instruments.design_seismograph(args.min_frequency * unit,
+                                                    args.amplitude_error, **kw)
+        else:
+            design = instruments.design_velocity_meter(
+                args.min_frequency * unit, args.max_frequency * unit, args.amplitude_error, **kw)
+    if args.plot is not None:
+        from .plotting import plot_design, save_figure
+
+        save_figure(plot_design(design)["magnitude"].figure, args.plot)
+    data = design.to_dict()
+    if args.json:
+        print(json.dumps(_json_safe(data), indent=2))
+        return 0
+    units = {"natural_frequency": "rad/s", "excitation_frequency": "rad/s", "mass": "kg",
+             "stiffness": "N/m", "damping": "N s/m", "static_deflection": "m",
+             "phase_error": "rad", "worst_phase_error": "rad"}
+    rows = [(k.replace("_", " "), v, units.get(k, "")) for k, v in data.items() if k != "band"]
+    if "band" in data:
+        b = data["band"]
+        rows.append(("usable band", f"{_fmt(b['low'], 'rad/s')} to {_fmt(b['high'], 'rad/s')} "
+                                    f"(r = {_fmt(b['low_ratio'])} to {_fmt(b['high_ratio'])})", ""))
+    width = max(len(row[0]) for row in rows)
+    for label, value, unit in rows:
+        text = _fmt(value, unit) if isinstance(value, float) else ("n/a" if value is None else value)
+        print(f"{label:<{width}}  {text}")
+    if args.plot is not None:
+        print(f"{'plot written to':<{width}}  {args.plot}")
+    return 0
+
+
 def _json_safe(obj):
     if isinstance(obj, dict):
         return {k: _json_safe(v) for k, v in obj.items()}
@@ -135,6 +226,8 @@ def main(argv=None) -> int:
 
             run_tour(args.output_dir)
             return 0
+        if args.command == "design":
+            return _design(args)
         return _sdof(args)
     except _UsageError as exc:
         print(f"mechlti: error: {exc} (see 'mechlti --help')", file=sys.stderr)

@@ -64,9 +64,9 @@ def magnification_factor(frequency_ratio, damping_ratio):
     Parameters
     ----------
     frequency_ratio : array_like
-        :math:`r = \omega/\omega_n`, >= 0 [-].
+        :math:`r = \omega/\omega_n`, >= 0 [-]
     damping_ratio : array_like
-        :math:`\zeta`, >= 0 [-].
+        :math:`\zeta`, >= 0 [-]
 
     Returns
     -------
@@ -88,10 +88,17 @@ def magnification_factor(frequency_ratio, damping_ratio):
     >>> magnification_factor(1.0, 0.1)
     5.0
     """
-    r0, z0, r, z = _ratio_args(frequency_ratio, damping_ratio)
-    _, _, d = _denominator(r, z)
+    r0 = _v.nonnegative(frequency_ratio, "frequency_ratio")
+    z0 = _v.nonnegative(damping_ratio, "damping_ratio")
+    _v.broadcast(frequency_ratio=r0, damping_ratio=z0)  # shape check only
+    # (1 - r^2)^2 + zeta^2 (4 r^2): the r-only factors first, then one pass over the
+    # broadcast result, in place (a sweep over many zeta and r costs four array passes)
+    one_minus = (1.0 - r0) * (1.0 + r0)
+    out = np.asarray(np.multiply(z0 * z0, 4.0 * r0 * r0))
+    out += one_minus * one_minus
     with np.errstate(divide="ignore"):
-        out = 1.0 / np.sqrt(d)  # Eq. 2.160
+        np.sqrt(out, out=out)
+        np.divide(1.0, out, out=out)  # Eq. 2.160
     return _v.finish(out, r0, z0)
 
 
@@ -101,9 +108,9 @@ def phase_angle(frequency_ratio, damping_ratio):
     Parameters
     ----------
     frequency_ratio : array_like
-        :math:`r = \omega/\omega_n`, >= 0 [-].
+        :math:`r = \omega/\omega_n`, >= 0 [-]
     damping_ratio : array_like
-        :math:`\zeta`, >= 0 [-].
+        :math:`\zeta`, >= 0 [-]
 
     Returns
     -------
@@ -140,16 +147,16 @@ def transmissibility(frequency_ratio, damping_ratio):
     Parameters
     ----------
     frequency_ratio : array_like
-        :math:`r = \omega/\omega_n`, >= 0 [-].
+        :math:`r = \omega/\omega_n`, >= 0 [-]
     damping_ratio : array_like
-        :math:`\zeta`, >= 0 [-].
+        :math:`\zeta`, >= 0 [-]
 
     Returns
     -------
     float or numpy.ndarray
         :math:`\mu_F = F_T/F_0`, the amplitude of the force transmitted to the base over
         the applied force amplitude; equally :math:`\mu_Y = X/Y`, the motion of the mass
-        over the motion of its base [-].
+        over the motion of its base [-]
 
     Notes
     -----
@@ -180,9 +187,9 @@ def transmissibility_phase(frequency_ratio, damping_ratio):
     Parameters
     ----------
     frequency_ratio : array_like
-        :math:`r = \omega/\omega_n`, >= 0 [-].
+        :math:`r = \omega/\omega_n`, >= 0 [-]
     damping_ratio : array_like
-        :math:`\zeta`, >= 0 [-].
+        :math:`\zeta`, >= 0 [-]
 
     Returns
     -------
@@ -210,12 +217,12 @@ def first_order_magnification(frequency_ratio):
     Parameters
     ----------
     frequency_ratio : array_like
-        :math:`\omega/a = \omega\tau`, >= 0 [-].
+        :math:`\omega/a = \omega\tau`, >= 0 [-]
 
     Returns
     -------
     float or numpy.ndarray
-        :math:`\mu_f = aM` [-].
+        :math:`\mu_f = aM` [-]
 
     References
     ----------
@@ -236,12 +243,12 @@ def first_order_phase_angle(frequency_ratio):
     Parameters
     ----------
     frequency_ratio : array_like
-        :math:`\omega/a`, >= 0 [-].
+        :math:`\omega/a`, >= 0 [-]
 
     Returns
     -------
     float or numpy.ndarray
-        :math:`\phi_f \in (-\pi/2, 0]` [rad].
+        :math:`\phi_f \in (-\pi/2, 0]` [rad]
 
     References
     ----------
@@ -270,7 +277,7 @@ def resonance(damping_ratio) -> Resonance:
     Parameters
     ----------
     damping_ratio : array_like
-        :math:`\zeta`, >= 0 [-].
+        :math:`\zeta`, >= 0 [-]
 
     Returns
     -------
@@ -315,7 +322,7 @@ def half_power_bandwidth(damping_ratio) -> HalfPower:
     Parameters
     ----------
     damping_ratio : array_like
-        :math:`\zeta`, in (0, :math:`1/\sqrt2`) for a resonant peak [-].
+        :math:`\zeta`, in (0, :math:`1/\sqrt2`) for a resonant peak [-]
 
     Returns
     -------
@@ -361,16 +368,16 @@ def energy_per_cycle(damping, frequency, amplitude):
     Parameters
     ----------
     damping : array_like
-        Viscous damping coefficient c, >= 0 [N·s/m].
+        Viscous damping coefficient c, >= 0 [N·s/m]
     frequency : array_like
-        Angular frequency ω of the motion, >= 0 [rad/s].
+        Angular frequency ω of the motion, >= 0 [rad/s]
     amplitude : array_like
-        Displacement amplitude M, >= 0 [m].
+        Displacement amplitude M, >= 0 [m]
 
     Returns
     -------
     float or numpy.ndarray
-        Energy per cycle [J].
+        Energy per cycle [J]
 
     References
     ----------
@@ -394,16 +401,16 @@ def damping_from_energy(energy_per_cycle, frequency, amplitude):
     Parameters
     ----------
     energy_per_cycle : array_like
-        Energy dissipated per cycle, >= 0 [J].
+        Energy dissipated per cycle, >= 0 [J]
     frequency : array_like
-        Angular frequency of the motion, > 0 [rad/s].
+        Angular frequency of the motion, > 0 [rad/s]
     amplitude : array_like
-        Displacement amplitude, > 0 [m].
+        Displacement amplitude, > 0 [m]
 
     Returns
     -------
     float or numpy.ndarray
-        Equivalent damping coefficient [N·s/m].
+        Equivalent damping coefficient [N·s/m]
 
     Notes
     -----
@@ -431,14 +438,14 @@ def hysteretic_equivalent_damping(hysteretic_coefficient, frequency):
     Parameters
     ----------
     hysteretic_coefficient : array_like
-        :math:`\alpha` in :math:`E_c = \alpha A^2`, measured, >= 0 [N/m].
+        :math:`\alpha` in :math:`E_c = \alpha A^2`, measured, >= 0 [N/m]
     frequency : array_like
-        Angular frequency of the motion, > 0 [rad/s].
+        Angular frequency of the motion, > 0 [rad/s]
 
     Returns
     -------
     float or numpy.ndarray
-        Equivalent viscous damping coefficient [N·s/m].
+        Equivalent viscous damping coefficient [N·s/m]
 
     References
     ----------
@@ -522,13 +529,13 @@ def cosine_response(natural_frequency, damping_ratio, frequency, t, *, part: Par
     Parameters
     ----------
     natural_frequency : array_like
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : array_like
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     frequency : array_like
-        Input frequency ω, > 0 [rad/s].
+        Input frequency ω, > 0 [rad/s]
     t : array_like
-        Time [s].
+        Time [s]
     part : {"total", "steady", "transient"}, optional
         The total response, its steady-state part :math:`M\cos(\omega t + \phi)`, or its
         transient part (total minus steady). The last two are ``nan`` at undamped
@@ -537,7 +544,7 @@ def cosine_response(natural_frequency, damping_ratio, frequency, t, *, part: Par
     Returns
     -------
     float or numpy.ndarray
-        Displacement per unit amplitude of force per unit mass [s²].
+        Displacement per unit amplitude of force per unit mass [s²]
 
     Notes
     -----
@@ -571,20 +578,20 @@ def sine_response(natural_frequency, damping_ratio, frequency, t, *, part: Part 
     Parameters
     ----------
     natural_frequency : array_like
-        Undamped natural frequency, > 0 [rad/s].
+        Undamped natural frequency, > 0 [rad/s]
     damping_ratio : array_like
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
     frequency : array_like
-        Input frequency ω, > 0 [rad/s].
+        Input frequency ω, > 0 [rad/s]
     t : array_like
-        Time [s].
+        Time [s]
     part : {"total", "steady", "transient"}, optional
         As in :func:`cosine_response`.
 
     Returns
     -------
     float or numpy.ndarray
-        Displacement per unit amplitude of force per unit mass [s²].
+        Displacement per unit amplitude of force per unit mass [s²]
 
     Notes
     -----
@@ -638,11 +645,11 @@ def first_order_cosine_response(rate, frequency, t, *, part: Part = "total"):
     Parameters
     ----------
     rate : array_like
-        Coefficient a [1/s].
+        Coefficient a [1/s]
     frequency : array_like
-        Input frequency ω, > 0 [rad/s].
+        Input frequency ω, > 0 [rad/s]
     t : array_like
-        Time [s].
+        Time [s]
     part : {"total", "steady", "transient"}, optional
         The total response, :math:`M\cos(\omega t+\phi)`, or the transient
         :math:`-a e^{-at}/(a^2+\omega^2)`.
@@ -650,7 +657,7 @@ def first_order_cosine_response(rate, frequency, t, *, part: Part = "total"):
     Returns
     -------
     float or numpy.ndarray
-        Response per unit input amplitude [s].
+        Response per unit input amplitude [s]
 
     Notes
     -----
@@ -675,11 +682,11 @@ def first_order_sine_response(rate, frequency, t, *, part: Part = "total"):
     Parameters
     ----------
     rate : array_like
-        Coefficient a [1/s].
+        Coefficient a [1/s]
     frequency : array_like
-        Input frequency ω, > 0 [rad/s].
+        Input frequency ω, > 0 [rad/s]
     t : array_like
-        Time [s].
+        Time [s]
     part : {"total", "steady", "transient"}, optional
         The total response, :math:`M\sin(\omega t+\phi)`, or the transient
         :math:`\omega e^{-at}/(a^2+\omega^2)`.
@@ -687,7 +694,7 @@ def first_order_sine_response(rate, frequency, t, *, part: Part = "total"):
     Returns
     -------
     float or numpy.ndarray
-        Response per unit input amplitude [s].
+        Response per unit input amplitude [s]
 
     Notes
     -----
@@ -712,22 +719,22 @@ def bump_response(natural_frequency, damping_ratio, t, wavelength, speed, height
     Parameters
     ----------
     natural_frequency : float
-        Natural frequency of the suspension, > 0 [rad/s].
+        Natural frequency of the suspension, > 0 [rad/s]
     damping_ratio : float
-        Damping ratio of the suspension, >= 0 [-].
+        Damping ratio of the suspension, >= 0 [-]
     t : array_like
-        Time; the wheel reaches the bump at t = 0 [s].
+        Time; the wheel reaches the bump at t = 0 [s]
     wavelength : float
-        Wavelength λ of the sine; the bump is its first half, :math:`\lambda/2` long, > 0 [m].
+        Wavelength λ of the sine; the bump is its first half, :math:`\lambda/2` long, > 0 [m]
     speed : float
-        Vehicle speed v, > 0 [m/s].
+        Vehicle speed v, > 0 [m/s]
     height : float, optional
-        Bump height B [m].
+        Bump height B [m]
 
     Returns
     -------
     float or numpy.ndarray
-        Displacement z of the sprung mass [m].
+        Displacement z of the sprung mass [m]
 
     Notes
     -----

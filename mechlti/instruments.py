@@ -85,7 +85,7 @@ def _phase_ratio(zeta: float, phase: float) -> float:
 
 
 def _amplitude_ratio(zeta: float, eps: float) -> float:
-    """Largest r such that |mu(s) - 1| <= eps for all s in [0, r].
+    """Largest r such that |mu(s) - 1| <= eps for all s in [0, r]
 
     mu = 1 + e <=> u^2 - 2(1 - 2 zeta^2) u + 1 - (1 + e)^-2 = 0 with u = r^2. The band ends
     at the first upward crossing of 1 + eps if the resonant peak rises above it (a peak
@@ -114,7 +114,7 @@ def _band_pass_half_width(zeta: float, eps: float, phase: float | None):
     """Band [r1, r2] of the velocity meter where 2 zeta mu_V >= 1 - eps (and |phi_V| <= phase).
 
     Both conditions read |1 - r^2| <= 2 zeta kappa r, whose solution is
-    r in [sqrt(1 + (zeta kappa)^2) - zeta kappa, sqrt(1 + (zeta kappa)^2) + zeta kappa].
+    r in [sqrt(1 + (zeta kappa)^2) - zeta kappa, sqrt(1 + (zeta kappa)^2) + zeta kappa]
     """
     kappa = math.sqrt((1.0 - eps) ** -2 - 1.0)
     if phase is not None:
@@ -155,11 +155,11 @@ class _Instrument:
         Parameters
         ----------
         mass : float
-            Seismic mass, > 0 [kg].
+            Seismic mass, > 0 [kg]
         damping : float
-            Damping coefficient, >= 0 [N·s/m].
+            Damping coefficient, >= 0 [N·s/m]
         stiffness : float
-            Stiffness, > 0 [N/m].
+            Stiffness, > 0 [N/m]
         """
         from .systems import SecondOrderSystem
 
@@ -212,7 +212,7 @@ class _Instrument:
         Parameters
         ----------
         frequency_ratio : array_like
-            :math:`\\omega/\\omega_n` [-].
+            :math:`\\omega/\\omega_n` [-]
         """
         r = _v.nonnegative(frequency_ratio, "frequency_ratio")
         out = r**self._power * np.asarray(harmonic.magnification_factor(r, self._zeta))
@@ -224,7 +224,7 @@ class _Instrument:
         Parameters
         ----------
         frequency_ratio : array_like
-            :math:`\\omega/\\omega_n` [-].
+            :math:`\\omega/\\omega_n` [-]
         """
         r = _v.nonnegative(frequency_ratio, "frequency_ratio")
         out = np.asarray(harmonic.phase_angle(r, self._zeta)) + self._power * np.pi / 2
@@ -239,7 +239,7 @@ class _Instrument:
         Parameters
         ----------
         frequency_ratio : array_like
-            :math:`\\omega/\\omega_n` [-].
+            :math:`\\omega/\\omega_n` [-]
         """
         m = np.asarray(self.magnification(frequency_ratio))
         return _v.finish(m / self._nominal_magnification() - 1.0, np.asarray(frequency_ratio))
@@ -254,9 +254,9 @@ class _Instrument:
         ----------
         amplitude_error : float
             Largest fractional deviation of the amplitude from the nominal sensitivity,
-            in (0, 1) [-].
+            in (0, 1) [-]
         phase_error : float, optional
-            Largest deviation of the phase from the nominal phase (0), in (0, π/2) [rad].
+            Largest deviation of the phase from the nominal phase (0), in (0, π/2) [rad]
 
         Returns
         -------
@@ -277,9 +277,9 @@ class Accelerometer(_Instrument):
     Parameters
     ----------
     natural_frequency : float
-        Natural frequency, > 0 [rad/s].
+        Natural frequency, > 0 [rad/s]
     damping_ratio : float
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
 
     Notes
     -----
@@ -313,9 +313,9 @@ class Seismograph(_Instrument):
     Parameters
     ----------
     natural_frequency : float
-        Natural frequency, > 0 [rad/s].
+        Natural frequency, > 0 [rad/s]
     damping_ratio : float
-        Damping ratio, >= 0 [-].
+        Damping ratio, >= 0 [-]
 
     Notes
     -----
@@ -351,9 +351,9 @@ class VelocityMeter(_Instrument):
     Parameters
     ----------
     natural_frequency : float
-        Natural frequency, > 0 [rad/s].
+        Natural frequency, > 0 [rad/s]
     damping_ratio : float
-        Damping ratio, > 0 [-].
+        Damping ratio, > 0 [-]
 
     Notes
     -----
@@ -361,7 +361,7 @@ class VelocityMeter(_Instrument):
     with :math:`\mu_V = 1/(2\zeta)`, the nominal sensitivity; the book recommends heavy
     damping (ζ = 5, Fig. 2.44), which widens the band at the cost of sensitivity. Its
     claimed band "0.2 to 10 ω_n" for ζ = 5 is the -0.9 dB band; the -3 dB band is
-    [0.099, 10.1].
+    [0.099, 10.1]
 
     Examples
     --------
@@ -486,15 +486,15 @@ def design_accelerometer(max_frequency, amplitude_error, *, damping_ratio=None, 
     Parameters
     ----------
     max_frequency : float
-        Highest frequency to be measured, > 0 [rad/s].
+        Highest frequency to be measured, > 0 [rad/s]
     amplitude_error : float
-        Largest fractional amplitude error, in (0, 1) [-].
+        Largest fractional amplitude error, in (0, 1) [-]
     damping_ratio : float, optional
-        Damping ratio, >= 0; by default the one that maximises the usable band [-].
+        Damping ratio, >= 0; by default the one that maximises the usable band [-]
     mass : float, optional
-        Seismic mass, to obtain stiffness and damping [kg].
+        Seismic mass, to obtain stiffness and damping [kg]
     phase_error : float, optional
-        Largest phase error, in (0, π/2) [rad].
+        Largest phase error, in (0, π/2) [rad]
 
     Returns
     -------
@@ -535,15 +535,15 @@ def design_seismograph(min_frequency, amplitude_error, *, damping_ratio=None, ma
     Parameters
     ----------
     min_frequency : float
-        Lowest frequency to be measured, > 0 [rad/s].
+        Lowest frequency to be measured, > 0 [rad/s]
     amplitude_error : float
-        Largest fractional amplitude error, in (0, 1) [-].
+        Largest fractional amplitude error, in (0, 1) [-]
     damping_ratio : float, optional
-        Damping ratio, >= 0; by default the one that maximises the usable band [-].
+        Damping ratio, >= 0; by default the one that maximises the usable band [-]
     mass : float, optional
-        Seismic mass, to obtain stiffness and damping [kg].
+        Seismic mass, to obtain stiffness and damping [kg]
     phase_error : float, optional
-        Largest phase error, in (0, π/2) [rad].
+        Largest phase error, in (0, π/2) [rad]
 
     Returns
     -------
@@ -581,18 +581,18 @@ def design_velocity_meter(min_frequency, max_frequency, amplitude_error, *, damp
     Parameters
     ----------
     min_frequency : float
-        Lowest frequency to be measured, > 0 [rad/s].
+        Lowest frequency to be measured, > 0 [rad/s]
     max_frequency : float
-        Highest frequency to be measured, > ``min_frequency`` [rad/s].
+        Highest frequency to be measured, > ``min_frequency`` [rad/s]
     amplitude_error : float
-        Largest fractional amplitude error relative to the mid-band value, in (0, 1) [-].
+        Largest fractional amplitude error relative to the mid-band value, in (0, 1) [-]
     damping_ratio : float, optional
         Damping ratio, > 0; by default the smallest that covers the band (the most
-        sensitive instrument: sensitivity :math:`1/(2\zeta\omega_n)` falls with ζ) [-].
+        sensitive instrument: sensitivity :math:`1/(2\zeta\omega_n)` falls with ζ) [-]
     mass : float, optional
-        Seismic mass, to obtain stiffness and damping [kg].
+        Seismic mass, to obtain stiffness and damping [kg]
     phase_error : float, optional
-        Largest phase error, in (0, π/2) [rad].
+        Largest phase error, in (0, π/2) [rad]
 
     Returns
     -------
@@ -677,14 +677,14 @@ def design_isolator(excitation_frequency, max_transmissibility, mass, *,
     Parameters
     ----------
     excitation_frequency : float
-        Lowest frequency of the disturbing force or base motion, > 0 [rad/s].
+        Lowest frequency of the disturbing force or base motion, > 0 [rad/s]
     max_transmissibility : float
-        Largest admissible transmissibility :math:`\mu_F` there, in (0, 1) [-].
+        Largest admissible transmissibility :math:`\mu_F` there, in (0, 1) [-]
     mass : float
-        Isolated mass, > 0 [kg].
+        Isolated mass, > 0 [kg]
     damping_ratio : float, optional
         Damping ratio of the mount, >= 0 (0.1 by default, a rubber mount: lower damping
-        isolates better above :math:`\sqrt2\omega_n` but amplifies more at resonance) [-].
+        isolates better above :math:`\sqrt2\omega_n` but amplifies more at resonance) [-]
 
     Returns
     -------

@@ -13,7 +13,14 @@ import numpy as np
 from . import sdof
 from .systems import SecondOrderSystem
 
-__all__ = ["new_axes", "save_figure", "plot_time_responses", "plot_unit_family"]
+__all__ = [
+    "new_axes",
+    "save_figure",
+    "plot_time_responses",
+    "plot_unit_family",
+    "plot_magnification_family",
+    "plot_design",
+]
 
 
 def new_axes(nrows: int = 1, *, figsize=(6.4, 4.8), sharex: bool = True):
@@ -155,11 +162,147 @@ def plot_unit_family(kind: str, natural_frequency: float, damping_ratios, t, *, 
     t = np.asarray(t, dtype=float)
     if ax is None:
         (ax,) = new_axes(1)
-    lines = [ax.plot(t, funcs[kind](natural_frequency, z, t), label=f"zeta = {z:g}")[0]
+    lines = [ax.plot(t, funcs[kind](natural_frequency, z, t), label=f"ζ = {z:g}")[0]
              for z in damping_ratios]
     ax.set_xlabel("t [s]")
     ax.set_ylabel(f"unit {kind} response")
-    ax.set_title(f"{kind} response, omega_n = {natural_frequency:g} rad/s")
+    ax.set_title(f"{kind} response, ωn = {natural_frequency:g} rad/s")
     ax.legend(fontsize="small")
     ax.grid(True, alpha=0.3)
     return lines
+
+
+# Figures of Section 2.7: which normalised magnification, and its phase
+_FAMILIES = {
+    "displacement": ("magnification factor μ (Fig. 2.38)", 0),
+    "accelerometer": ("accelerometer μ_A (Fig. 2.38)", 0),
+    "velocity meter": ("velocity meter μ_V (Fig. 2.43)", 1),
+    "seismograph": ("seismograph μ_Y (Fig. 2.45)", 2),
+    "transmissibility": ("transmissibility μ_F (Fig. 2.40)", None),
+}
+BOOK_DAMPING_RATIOS = (0.0, 0.1, 0.2, 0.5, 0.707, 1.0)
+
+
+def _family_curves(kind, r, zeta):
+    from . import harmonic
+
+    _, power = _FAMILIES[kind]
+    if power is None:
+        return harmonic.transmissibility(r, zeta), harmonic.transmissibility_phase(r, zeta)
+    with np.errstate(divide="ignore"):
+        mag = r**power * np.asarray(harmonic.magnification_factor(r, zeta))
+    return mag, np.asarray(harmonic.phase_angle(r, zeta)) + power * np.pi / 2
+
+
+def plot_magnification_family(kind: str = "displacement", damping_ratios=BOOK_DAMPING_RATIOS,
+                              frequency_ratio=None, *, db: bool = False, axes=None):
+    """Bode-style magnitude and phase against frequency ratio, one curve per damping ratio.
+
+    Parameters
+    ----------
+    kind : {"displacement", "accelerometer", "velocity meter", "seismograph", "transmissibility"}
+        Which normalised magnification factor (Figs. 2.38, 2.40, 2.43, 2.45).
+    damping_ratios : sequence of float, optional
+        One curve each; by default the book's 0, 0.1, 0.2, 0.5, 0.707, 1 [-]
+    frequency_ratio : array_like, optional
+        Frequency ratios, by default 0.1 to 10 on a log scale [-]
+    db : bool, optional
+        Magnitude in decibels (20 log10) instead of a linear log-scale axis.
+    axes : sequence of two matplotlib.axes.Axes, optional
+        Magnitude and phase axes; new ones by default.
+
+    Returns
+    -------
+    dict
+        ``{"magnitude": [Line2D, ...], "phase": [Line2D, ...]}``, one per damping ratio.
+    """
+    if kind not in _FAMILIES:
+        raise ValueError(f"kind must be one of {tuple(_FAMILIES)}; got {kind!r}")
+    r = np.logspace(-1, 1, 801) if frequency_ratio is None else np.asarray(frequency_ratio, float)
+    if axes is None:
+        axes = new_axes(2, figsize=(6.4, 6.4))
+    ax_m, ax_p = axes
+    lines = {"magnitude": [], "phase": []}
+    for z in damping_ratios:
+        mag, ph = _family_curves(kind, r, z)
+        with np.errstate(divide="ignore"):
+            y = 20 * np.log10(mag) if db else mag
+        lines["magnitude"].append(ax_m.plot(r, y, label=f"ζ = {z:g}")[0])
+        lines["phase"].append(ax_p.plot(r, np.degrees(ph))[0])
+    title, _ = _FAMILIES[kind]
+    ax_m.set_xscale("log")
+    if not db:
+        ax_m.set_yscale("log")
+    ax_m.set_ylabel("magnitude [dB]" if db else "magnitude [-]")
+    ax_m.set_title(title)
+    ax_m.legend(fontsize="small", ncols=2)
+    ax_p.set_xscale("log")
+    ax_p.set_ylabel("phase [deg]")
+    ax_p.set_xlabel("frequency ratio r = ω/ωn [-]")
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+    return lines
+
+
+def plot_design(design, *, axes=None):
+    """Bode plot of a designed instrument or isolator, with its band or design point marked.
+
+    Parameters
+    ----------
+    design : InstrumentDesign or IsolatorDesign
+        A result of :mod:`mechlti.instruments`.
+    axes : sequence of two matplotlib.axes.Axes, optional
+        Magnitude and phase axes; new ones by default.
+
+    Returns
+    -------
+    dict
+        ``{"magnitude": Line2D, "phase": Line2D, "marks": [artists]}``.
+    """
+    from . import harmonic
+    from .instruments import InstrumentDesign, IsolatorDesign
+
+    if not isinstance(design, (InstrumentDesign, IsolatorDesign)):
+        raise TypeError(f"design must be an InstrumentDesign or IsolatorDesign; got "
+                        f"{type(design).__name__}")
+    if axes is None:
+        axes = new_axes(2, figsize=(6.4, 6.4))
+    ax_m, ax_p = axes
+    wn = design.natural_frequency
+    w = wn * np.logspace(-2, 2, 2001)
+    marks = []
+    if isinstance(design, InstrumentDesign):
+        inst = design.instrument
+        g = np.asarray(inst.magnification(w / wn))
+        nominal = inst._nominal_magnification()
+        ph = np.asarray(inst.phase(w / wn))
+        (m_line,) = ax_m.plot(w, g / nominal)
+        eps = design.amplitude_error
+        marks += [ax_m.axhline(1 + eps, ls="--", lw=0.8, color="k"),
+                  ax_m.axhline(1 - eps, ls="--", lw=0.8, color="k")]
+        hi = design.band.high if np.isfinite(design.band.high) else w[-1]
+        lo = design.band.low if design.band.low > 0 else w[0]
+        marks.append(ax_m.axvspan(lo, hi, alpha=0.15, label="usable band"))
+        ax_m.set_ylabel("reading / nominal [-]")
+        ax_m.set_title(f"{design.kind}: ωn = {wn:.4g} rad/s, ζ = {design.damping_ratio:.4g}")
+    else:  # IsolatorDesign
+        z = design.damping_ratio
+        with np.errstate(divide="ignore"):
+            g = np.asarray(harmonic.transmissibility(w / wn, z))
+        ph = np.asarray(harmonic.transmissibility_phase(w / wn, z))
+        (m_line,) = ax_m.plot(w, g)
+        marks.append(ax_m.plot([design.excitation_frequency], [design.transmissibility], "o",
+                               label="design point")[0])
+        marks.append(ax_m.axhline(design.max_transmissibility, ls="--", lw=0.8, color="k"))
+        ax_m.set_yscale("log")
+        ax_m.set_ylabel("transmissibility [-]")
+        ax_m.set_title(f"isolator: k = {design.stiffness:.4g} N/m, c = {design.damping:.4g} N s/m")
+    (p_line,) = ax_p.plot(w, np.degrees(ph))
+    ax_m.set_xscale("log")
+    ax_p.set_xscale("log")
+    ax_p.set_xlabel("ω [rad/s]")
+    ax_p.set_ylabel("phase [deg]")
+    ax_m.legend(fontsize="small")
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+    return {"magnitude": m_line, "phase": p_line, "marks": marks}

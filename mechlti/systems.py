@@ -372,7 +372,7 @@ class SecondOrderSystem:
         Parameters
         ----------
         frequency : array_like
-            Angular frequency [rad/s].
+            Angular frequency [rad/s]
         """
         w = _v.nonnegative(frequency, "frequency")
         return _v.finish(w / self.natural_frequency, w)
@@ -383,19 +383,19 @@ class SecondOrderSystem:
         Parameters
         ----------
         frequency_ratio : array_like
-            :math:`\\omega/\\omega_n` [-].
+            :math:`\\omega/\\omega_n` [-]
         """
         from . import harmonic
 
         return harmonic.magnification_factor(frequency_ratio, self.damping_ratio)
 
     def phase_angle(self, frequency_ratio):
-        """:func:`mechlti.harmonic.phase_angle` at this damping ratio [rad].
+        """:func:`mechlti.harmonic.phase_angle` at this damping ratio [rad]
 
         Parameters
         ----------
         frequency_ratio : array_like
-            :math:`\\omega/\\omega_n` [-].
+            :math:`\\omega/\\omega_n` [-]
         """
         from . import harmonic
 
@@ -407,7 +407,7 @@ class SecondOrderSystem:
         Parameters
         ----------
         frequency_ratio : array_like
-            :math:`\\omega/\\omega_n` [-].
+            :math:`\\omega/\\omega_n` [-]
         """
         from . import harmonic
 

@@ -133,6 +133,22 @@ def _figures(study: LandingGearStudy, folder: str) -> list[str]:
     return written
 
 
+def _design_figures(acc, iso, folder: str) -> list[str]:
+    from .plotting import plot_design, plot_magnification_family, save_figure
+
+    written = []
+    for kind, name in (("displacement", "fig_2_38_magnification.png"),
+                       ("transmissibility", "fig_2_40_transmissibility.png"),
+                       ("velocity meter", "fig_2_43_velocity_meter.png"),
+                       ("seismograph", "fig_2_45_seismograph.png")):
+        lines = plot_magnification_family(kind)
+        written.append(_save(lines["magnitude"][0].figure, folder, name, save_figure))
+    for design, name in ((acc, "accelerometer_design.png"), (iso, "isolator_design.png")):
+        lines = plot_design(design)
+        written.append(_save(lines["magnitude"].figure, folder, name, save_figure))
+    return written
+
+
 def _save(fig, folder, name, save_figure) -> str:
     path = os.path.join(folder, name)
     save_figure(fig, path)
@@ -186,8 +202,24 @@ def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
          f"{sys.output_labels}, states {sys.state_labels}")
     echo(f"  closed form vs control.initial_response over 2 s: max |difference| = {diff:.2e}")
     echo("")
+    echo("Instrument design (Section 2.7.7): an accelerometer flat to 2 % up to 1 kHz,")
+    echo("and a mount isolating a 50 kg machine running at 30 Hz to 10 % transmissibility.")
+    from .instruments import design_accelerometer, design_isolator
+
+    acc = design_accelerometer(2 * math.pi * 1000.0, 0.02, mass=0.005)
+    echo(f"  accelerometer: zeta = {acc.damping_ratio:.5f} (resonant peak exactly 1.02), "
+         f"omega_n = {acc.natural_frequency:.1f} rad/s,")
+    echo(f"    usable band 0 to {acc.band.high:.1f} rad/s (r <= {acc.band.high_ratio:.5f}), "
+         f"k = {acc.stiffness:.4g} N/m, c = {acc.damping:.4g} N s/m for 5 g")
+    iso = design_isolator(2 * math.pi * 30.0, 0.1, 50.0, damping_ratio=0.1)
+    echo(f"  isolator: r = {iso.frequency_ratio:.4f} (> sqrt 2), k = {iso.stiffness:.4g} N/m, "
+         f"c = {iso.damping:.4g} N s/m,")
+    echo(f"    static deflection {1e3 * iso.static_deflection:.2f} mm, peak transmissibility "
+         f"{iso.resonant_transmissibility:.3f} when passing resonance")
+    echo("")
     os.makedirs(output_dir, exist_ok=True)
     written = _figures(study, os.fspath(output_dir))
+    written += _design_figures(acc, iso, os.fspath(output_dir))
     echo(f"Figures written to {os.path.abspath(output_dir)}:")
     for path in written:
         echo(f"  {os.path.basename(path)}")

@@ -109,6 +109,62 @@ def test_tour_prints_study_and_writes_figures(tmp_path):
     files = sorted(os.listdir(tmp_path / "figs"))
     assert files == sorted(["landing_gear_touchdown.png", "landing_gear_responses.png",
                             "fig_2_22_impulse.png", "fig_2_31_doublet.png",
-                            "fig_2_32_step.png"])
+                            "fig_2_32_step.png", "fig_2_38_magnification.png",
+                            "fig_2_40_transmissibility.png", "fig_2_43_velocity_meter.png",
+                            "fig_2_45_seismograph.png", "accelerometer_design.png",
+                            "isolator_design.png"])
+    assert "accelerometer: zeta = 0.63362" in r.stdout
     for name in files:
         assert (tmp_path / "figs" / name).read_bytes()[:4] == b"\x89PNG"
+
+
+def test_design_accelerometer_text_and_plot(tmp_path):
+    target = tmp_path / "acc.png"
+    r = run("design", "accelerometer", "--max-frequency", "1000", "--hz", "--amplitude-error",
+            "0.02", "--mass", "0.01", "--plot", str(target))
+    assert r.returncode == 0, r.stderr
+    values = {k.strip(): v.strip() for k, v in (line.split("  ", 1) for line in
+                                                r.stdout.splitlines())}
+    assert values["damping ratio"] == "0.633618"
+    assert values["worst amplitude error"] == "0.02"
+    assert values["usable band"].startswith("0 rad/s to 6283.19 rad/s")
+    assert target.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_design_json_kinds():
+    import math
+
+    r = run("design", "isolator", "--excitation-frequency", "30", "--hz",
+            "--max-transmissibility", "0.1", "--mass", "50", "--json")
+    data = json.loads(r.stdout)
+    assert r.returncode == 0 and data["transmissibility"] == pytest.approx(0.1)
+    assert data["excitation_frequency"] == pytest.approx(60 * math.pi)
+    r = run("design", "seismograph", "--min-frequency", "2", "--amplitude-error", "0.05",
+            "--json")
+    data = json.loads(r.stdout)
+    assert data["band"]["high"] == "inf" and data["band"]["low"] == pytest.approx(2.0)
+    r = run("design", "velocity-meter", "--min-frequency", "2", "--max-frequency", "200",
+            "--amplitude-error", "0.1", "--phase-error-deg", "30", "--json")
+    data = json.loads(r.stdout)
+    assert data["phase_error"] == pytest.approx(math.radians(30))
+    assert data["worst_phase_error"] <= math.radians(30) * (1 + 1e-9)
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["design", "velocity-meter", "--min-frequency", "10", "--max-frequency", "5",
+          "--amplitude-error", "0.1"],
+         "mechlti: error: max_frequency must be > min_frequency; got 5.0 <= 10.0"),
+        (["design", "accelerometer", "--max-frequency", "10", "--amplitude-error", "2"],
+         "mechlti: error: amplitude_error must be in (0, 1); got 2.0"),
+        (["design"], "mechlti: error: the following arguments are required: KIND"),
+        (["design", "isolator", "--excitation-frequency", "10", "--max-transmissibility", "0.1"],
+         "mechlti: error: the following arguments are required: --mass"),
+    ],
+)
+def test_design_bad_arguments(args, message, tmp_path):
+    r = run(*args, cwd=tmp_path)
+    assert r.returncode != 0 and r.stdout == ""
+    assert r.stderr.count("\n") == 1 and r.stderr.startswith(message)
+    assert os.listdir(tmp_path) == []

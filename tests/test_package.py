@@ -8,7 +8,7 @@ import sys
 import pytest
 
 import mechlti
-from mechlti import identify, plotting, sdof, systems
+from mechlti import harmonic, identify, instruments, plotting, sdof, systems
 
 
 def test_import_is_light_quiet_and_pure():
@@ -41,29 +41,27 @@ def test_import_is_light_quiet_and_pure():
 def test_plotting_leaves_global_state_alone():
     import matplotlib
 
-    before = dict.copy(matplotlib.rcParams)
-    lines = plotting.plot_time_responses(mechlti.SecondOrderSystem(1, 0.3, 9))
-    assert set(lines) == {"free", "impulse", "step"}
-    assert all(line.get_xdata().size == 1001 for line in lines.values())
-    assert dict.copy(matplotlib.rcParams) == before
-    family = plotting.plot_unit_family("step", 2.0, [0.1, 1.0, 3.0], [0, 1, 2])
-    assert len(family) == 3 and family[0].axes is family[2].axes
-    with pytest.raises(ValueError, match=r"kind must be one of \('impulse', 'step', 'ramp', "
-                                         r"'doublet'\); got 'jerk'"):
-        plotting.plot_unit_family("jerk", 2.0, [0.1], [0, 1])
+    before = {k: v for k, v in matplotlib.rcParams.items() if k != "backend"}
+    plotting.plot_time_responses(mechlti.SecondOrderSystem(1, 0.3, 9))
+    plotting.plot_magnification_family("seismograph")
+    assert {k: v for k, v in matplotlib.rcParams.items() if k != "backend"} == before
 
 
 PUBLIC = [getattr(sdof, n) for n in sdof.__all__ if inspect.isfunction(getattr(sdof, n))]
 PUBLIC += [getattr(identify, n) for n in identify.__all__]
+PUBLIC += [getattr(harmonic, n) for n in harmonic.__all__ if inspect.isfunction(getattr(harmonic, n))]
+PUBLIC += [getattr(instruments, n) for n in instruments.__all__
+           if inspect.isfunction(getattr(instruments, n))]
 PUBLIC += [getattr(plotting, n) for n in plotting.__all__]
-for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem):
+for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem, instruments.Accelerometer,
+            instruments.Seismograph, instruments.VelocityMeter, instruments._Instrument):
     PUBLIC += [m for n, m in vars(cls).items() if not n.startswith("_")
                and (inspect.isfunction(m) or isinstance(m, classmethod))]
 
 # parameters whose description need not end with a unit: options and objects
 NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system", "ax",
            "axes", "kind", "echo", "figure", "path", "nrows", "sharex", "f", "u", "force",
-           "x0", "v0"}
+           "x0", "v0", "part", "db", "design"}
 
 
 def _params(func):

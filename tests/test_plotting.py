@@ -1,0 +1,64 @@
+"""mechlti.plotting: figures draw the library's numbers, take ax/axes, return their artists."""
+
+import numpy as np
+import pytest
+
+from mechlti import SecondOrderSystem, harmonic, instruments, plotting, sdof
+
+
+def test_time_responses_draw_the_closed_forms():
+    s = SecondOrderSystem(1.0, 0.3, 9.0)
+    t = np.linspace(0, 5, 101)
+    lines = plotting.plot_time_responses(s, t, x0=0.5, v0=-1.0)
+    np.testing.assert_array_equal(lines["free"].get_ydata(), s.free_response(t, 0.5, -1.0))
+    np.testing.assert_array_equal(lines["step"].get_ydata(), s.step_response(t))
+    axes = plotting.new_axes(3)
+    again = plotting.plot_time_responses(s, t, axes=axes)
+    assert again["impulse"].axes is axes[1]
+    with pytest.raises(ValueError, match=r"axes must hold three Axes"):
+        plotting.plot_time_responses(s, t, axes=axes[:2])
+
+
+def test_unit_family():
+    t = np.linspace(0, 2, 50)
+    lines = plotting.plot_unit_family("doublet", 2.0, [0.1, 2.0], t)
+    np.testing.assert_array_equal(lines[1].get_ydata(), sdof.doublet_response(2.0, 2.0, t))
+
+
+@pytest.mark.parametrize("kind, power", [("displacement", 0), ("velocity meter", 1),
+                                         ("seismograph", 2), ("transmissibility", None)])
+def test_magnification_family(kind, power):
+    r = np.logspace(-1, 1, 21)
+    lines = plotting.plot_magnification_family(kind, (0.1, 0.5), r)
+    assert len(lines["magnitude"]) == 2 and len(lines["phase"]) == 2
+    y = lines["magnitude"][1].get_ydata()
+    if power is None:
+        np.testing.assert_allclose(y, harmonic.transmissibility(r, 0.5), rtol=1e-15)
+    else:
+        np.testing.assert_allclose(y, r**power * harmonic.magnification_factor(r, 0.5),
+                                   rtol=1e-15)
+    db = plotting.plot_magnification_family(kind, (0.5,), r, db=True)
+    np.testing.assert_allclose(db["magnitude"][0].get_ydata(), 20 * np.log10(y), rtol=1e-13)
+    with pytest.raises(ValueError, match=r"kind must be one of"):
+        plotting.plot_magnification_family("force", (0.1,), r)
+
+
+def test_design_plots():
+    d = instruments.design_accelerometer(100.0, 0.02)
+    out = plotting.plot_design(d)
+    assert out["magnitude"].get_ydata().max() == pytest.approx(1.02, rel=1e-6)
+    iso = instruments.design_isolator(100.0, 0.1, 5.0)
+    out = plotting.plot_design(iso)
+    assert out["marks"][0].get_ydata()[0] == pytest.approx(0.1)
+    with pytest.raises(TypeError, match=r"design must be an InstrumentDesign or IsolatorDesign"):
+        plotting.plot_design("accelerometer")
+
+
+def test_save_figure_is_atomic(tmp_path):
+    lines = plotting.plot_unit_family("step", 1.0, [0.5], [0, 1, 2])
+    target = tmp_path / "f.png"
+    plotting.save_figure(lines[0].figure, target)
+    assert target.read_bytes()[:4] == b"\x89PNG"
+    with pytest.raises(FileNotFoundError):
+        plotting.save_figure(lines[0].figure, tmp_path / "missing" / "f.png")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f.png"]
