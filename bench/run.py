@@ -155,6 +155,75 @@ def case_magnification_sweep(mode: str) -> Result:
                   200.0, notes, {"n_zeta": nz, "n_ratio": nr, "n_baseline": int(sub.size)})
 
 
+def spring_chain(n: int, stiffness=1.0e4, damping=2.0, mass=1.0):
+    """n equal masses in a line, springs and dashpots between them and to ground at one end;
+    a force on the last mass."""
+    from mechlti import MultiDofSystem
+
+    K = np.zeros((n, n))
+    C = np.zeros((n, n))
+    for i in range(n):
+        K[i, i] += stiffness
+        C[i, i] += damping
+        if i + 1 < n:
+            for A, v in ((K, stiffness), (C, damping)):
+                A[i, i] += v
+                A[i, i + 1] -= v
+                A[i + 1, i] -= v
+    E = np.zeros((n, 1))
+    E[-1, 0] = 1.0
+    return MultiDofSystem(mass * np.eye(n), C, K, E)
+
+
+@case
+def case_simulate_chain(mode: str) -> Result:
+    """discrete.simulate of a 50-dof chain, 100,000 ZOH steps, against control.forced_response."""
+    import control as ct
+
+    from mechlti import discrete
+
+    n, N = {"full": (50, 100_000), "quick": (50, 100_000), "smoke": (10, 2_000)}[mode]
+    repeats = {"full": 9, "quick": 5, "smoke": 1}[mode]
+    T = 1e-3
+    chain = spring_chain(n)
+    sys = chain.ss("displacement", dofs=[0, n - 1], name="chain")  # both ends
+    rng = np.random.default_rng(0)
+    u = np.repeat(rng.standard_normal(-(-N // 100)), 100)[:N]  # piecewise constant
+    t = np.arange(N) * T
+    mech = median_time(lambda: discrete.simulate(sys, T, u), repeats)
+    ours = discrete.simulate(sys, T, u).outputs
+    dsys = discrete.zoh_ss(sys, T)  # the same ZOH model, simulated by python-control
+    base = median_time(lambda: ct.forced_response(dsys, t, U=u), max(1, repeats // 3))
+    theirs = ct.forced_response(dsys, t, U=u).outputs
+
+    phi, gamma = discrete.zoh(sys, T)
+    C = np.asarray(sys.C)
+
+    def dense():
+        x = np.empty((2 * n, N))
+        x[:, 0] = 0.0
+        f = gamma[:, :1] * u[np.newaxis, :]
+        for k in range(N - 1):
+            x[:, k + 1] = phi @ x[:, k] + f[:, k]
+        return C @ x
+
+    dense_time = median_time(dense, max(1, repeats // 3))
+    ref = dense()
+    scale = float(np.max(np.abs(ref)))
+    rel_dense = float(np.max(np.abs(ours - ref))) / scale
+    rel_control = float(np.max(np.abs(ours - theirs))) / scale
+    notes = [f"{n} dof ({2 * n} states), {N:,} steps, T = {T:g} s, outputs: both end "
+             f"displacements; baseline control.forced_response on the ZOH model",
+             f"largest difference relative to the peak output: dense NumPy recursion "
+             f"{rel_dense:.1e}, control.forced_response {rel_control:.1e}",
+             f"dense NumPy recursion took {dense_time:.4g} s: mechlti is "
+             f"{dense_time / mech:.1f}x faster than it"]
+    return Result("simulate_chain", mech, base, "control.forced_response", rel_dense, 20.0,
+                  notes, {"relative_difference_dense": rel_dense,
+                          "relative_difference_control": rel_control,
+                          "dense_seconds": dense_time, "n_dof": n, "steps": N})
+
+
 # ---------------------------------------------------------------------------------------
 
 

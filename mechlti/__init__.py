@@ -8,6 +8,8 @@ harmonic
     Harmonic response, magnification factors, transmissibility (Section 2.7).
 instruments
     Accelerometer, seismograph, velocity meter and isolator design (Section 2.7.7).
+discrete
+    Zero-order-hold discretisation from the closed forms, and fast simulation.
 identify
     Damping identification (logarithmic decrement).
 systems
@@ -20,15 +22,17 @@ Importing mechlti imports numpy and scipy only: python-control and matplotlib lo
 when a function needs them, sympy never at import.
 """
 
-from . import harmonic, identify, instruments, sdof
-from .systems import FirstOrderSystem, SecondOrderSystem
+from . import discrete, harmonic, identify, instruments, sdof
+from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __version__ = "0.1.0"
 
 __all__ = [
     "SecondOrderSystem",
     "FirstOrderSystem",
+    "MultiDofSystem",
     "sdof",
+    "discrete",
     "harmonic",
     "instruments",
     "identify",

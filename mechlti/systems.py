@@ -18,7 +18,7 @@ from . import _validation as _v
 from . import sdof
 from .identify import decrement_from_damping_ratio
 
-__all__ = ["SecondOrderSystem", "FirstOrderSystem", "Output", "Regime"]
+__all__ = ["SecondOrderSystem", "FirstOrderSystem", "MultiDofSystem", "Output", "Regime"]
 
 Output = Literal["displacement", "velocity", "acceleration"]
 Regime = Literal["undamped", "underdamped", "critically damped", "overdamped"]
@@ -735,3 +735,175 @@ class FirstOrderSystem:
         b = self._gain
         f = (lambda s: b * u(s)) if callable(u) else b * _v.real(u, "u")
         return sdof.first_order_total_response(self._rate, t, f, x0)
+
+
+def _square_symmetric(value, name: str, n: int | None):
+    a = _v.real(value, name)
+    if a.ndim == 0:
+        a = a.reshape(1, 1)
+    if a.ndim != 2 or a.shape[0] != a.shape[1]:
+        raise ValueError(f"{name} must be a square matrix; got shape {a.shape}")
+    if n is not None and a.shape[0] != n:
+        raise ValueError(f"{name} must be {n} x {n}, the size of mass; got shape {a.shape}")
+    scale = max(float(np.max(np.abs(a))), np.finfo(float).tiny)
+    asym = float(np.max(np.abs(a - a.T)))
+    if asym > 1e-12 * scale:
+        raise ValueError(f"{name} must be symmetric; got max |{name} - {name}.T| = {asym:.3g}")
+    return 0.5 * (a + a.T)
+
+
+class MultiDofSystem:
+    r"""A linear n-dof system :math:`\mathbf M\ddot{\mathbf q} + \mathbf C\dot{\mathbf q} +
+    \mathbf K\mathbf q = \mathbf E\mathbf u`.
+
+    Parameters
+    ----------
+    mass : array_like
+        Mass matrix M, n x n, symmetric positive definite [kg].
+    damping : array_like
+        Damping matrix C, n x n, symmetric [N·s/m].
+    stiffness : array_like
+        Stiffness matrix K, n x n, symmetric positive semidefinite [N/m].
+    input_matrix : array_like, optional
+        E, n x m, mapping the m inputs to generalised forces; the identity (a force on each
+        degree of freedom) by default [-].
+
+    Notes
+    -----
+    The state is :math:`[\mathbf q, \dot{\mathbf q}]` (2n states, the n-dof form of Eq. 2.93
+    noted at the end of Section 2.6):
+    :math:`\mathbf A = [[\mathbf 0, \mathbf 1], [-\mathbf M^{-1}\mathbf K, -\mathbf M^{-1}\mathbf C]]`,
+    :math:`\mathbf B = [[\mathbf 0], [\mathbf M^{-1}\mathbf E]]`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> two = MultiDofSystem(np.eye(2), np.zeros((2, 2)), [[2.0, -1.0], [-1.0, 2.0]])
+    >>> two.natural_frequencies.round(6)
+    array([1.      , 1.732051])
+    """
+
+    __slots__ = ("_M", "_C", "_K", "_E")
+
+    def __init__(self, mass, damping, stiffness, input_matrix=None):
+        M = _square_symmetric(mass, "mass", None)
+        n = M.shape[0]
+        C = _square_symmetric(damping, "damping", n)
+        K = _square_symmetric(stiffness, "stiffness", n)
+        try:
+            np.linalg.cholesky(M)
+        except np.linalg.LinAlgError:
+            lo = float(np.linalg.eigvalsh(M).min())
+            raise ValueError(f"mass must be positive definite; its smallest eigenvalue is "
+                             f"{lo:.3g}") from None
+        k_eig = np.linalg.eigvalsh(K)
+        if k_eig.min() < -1e-12 * max(float(np.abs(k_eig).max()), np.finfo(float).tiny):
+            raise ValueError(f"stiffness must be positive semidefinite; its smallest eigenvalue "
+                             f"is {float(k_eig.min()):.3g}")
+        if input_matrix is None:
+            E = np.eye(n)
+        else:
+            E = _v.real(input_matrix, "input_matrix")
+            E = E.reshape(n, 1) if E.ndim == 1 and E.size == n else E
+            if E.ndim != 2 or E.shape[0] != n:
+                raise ValueError(f"input_matrix must have {n} rows (one per degree of freedom); "
+                                 f"got shape {E.shape}")
+        for a in (M, C, K, E):
+            a.setflags(write=False)
+        self._M, self._C, self._K, self._E = M, C, K, E
+
+    @property
+    def mass(self) -> np.ndarray:
+        """Mass matrix [kg]."""
+        return self._M
+
+    @property
+    def damping(self) -> np.ndarray:
+        """Damping matrix [N·s/m]."""
+        return self._C
+
+    @property
+    def stiffness(self) -> np.ndarray:
+        """Stiffness matrix [N/m]."""
+        return self._K
+
+    @property
+    def input_matrix(self) -> np.ndarray:
+        """Input matrix E [-]."""
+        return self._E
+
+    @property
+    def n_dof(self) -> int:
+        """Number of degrees of freedom."""
+        return self._M.shape[0]
+
+    @property
+    def natural_frequencies(self) -> np.ndarray:
+        """Undamped natural frequencies, ascending, :math:`\\sqrt{\\lambda(\\mathbf K, \\mathbf M)}` [rad/s].
+        """
+        from scipy import linalg
+
+        lam = linalg.eigh(self._K, self._M, eigvals_only=True)
+        return np.sqrt(np.maximum(lam, 0.0))
+
+    def state_matrices(self):
+        """(A, B) of the first-order form
+        :math:`\\dot{\\mathbf z} = \\mathbf A\\mathbf z + \\mathbf B\\mathbf u`."""
+        from scipy import linalg
+
+        n = self.n_dof
+        cho = linalg.cho_factor(self._M)
+        A = np.zeros((2 * n, 2 * n))
+        A[:n, n:] = np.eye(n)
+        A[n:, :n] = -linalg.cho_solve(cho, self._K)
+        A[n:, n:] = -linalg.cho_solve(cho, self._C)
+        B = np.zeros((2 * n, self._E.shape[1]))
+        B[n:] = linalg.cho_solve(cho, self._E)
+        return A, B
+
+    def ss(self, output: Output | Sequence[Output] = "displacement", *, dofs=None,
+           name: str | None = None):
+        """State-space model with states ``x1..xn``, ``v1..vn`` and inputs ``F1..Fm``.
+
+        Parameters
+        ----------
+        output : str or sequence of str, optional
+            ``"displacement"`` (signals ``x<i>``), ``"velocity"`` (``v<i>``),
+            ``"acceleration"`` (``a<i>``), or several.
+        dofs : sequence of int, optional
+            Which degrees of freedom (0-based) to output; all by default.
+        name : str, optional
+            Name of the python-control system.
+
+        Returns
+        -------
+        control.StateSpace
+        """
+        import control as ct
+
+        names = _outputs(output)
+        n, m = self.n_dof, self._E.shape[1]
+        idx = list(range(n)) if dofs is None else [int(i) for i in dofs]
+        if not idx or any(i < 0 or i >= n for i in idx):
+            raise ValueError(f"dofs must be indices in [0, {n}); got {dofs!r}")
+        A, B = self.state_matrices()
+        rows, drows, labels = [], [], []
+        for kind in names:
+            for i in idx:
+                if kind == "displacement":
+                    rows.append(np.eye(2 * n)[i])
+                    drows.append(np.zeros(m))
+                elif kind == "velocity":
+                    rows.append(np.eye(2 * n)[n + i])
+                    drows.append(np.zeros(m))
+                else:
+                    rows.append(A[n + i])
+                    drows.append(B[n + i])
+                labels.append(f"{_SIGNAL[kind]}{i + 1}")
+        kw = {} if name is None else {"name": name}
+        return ct.ss(A, B, np.array(rows), np.array(drows), inputs=[f"F{j + 1}" for j in range(m)],
+                     outputs=labels, states=[f"x{i + 1}" for i in range(n)] +
+                     [f"v{i + 1}" for i in range(n)], **kw)
+
+    def __repr__(self) -> str:
+        return f"MultiDofSystem(n_dof={self.n_dof}, n_inputs={self._E.shape[1]})"

@@ -217,6 +217,18 @@ def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
     echo(f"    static deflection {1e3 * iso.static_deflection:.2f} mm, peak transmissibility "
          f"{iso.resonant_transmissibility:.3f} when passing resonance")
     echo("")
+    from .discrete import compare_c2d
+
+    echo("Zero-order hold from the book's transition matrix against python-control and scipy:")
+    for label, system, T in (("landing gear, T = 10 ms", s, 0.01),
+                             ("critically damped, T = 1 ms",
+                              SecondOrderSystem.from_natural_frequency(50.0, 1.0), 1e-3),
+                             ("overdamped zeta = 20, T = 0.1 s",
+                              SecondOrderSystem.from_natural_frequency(3.0, 20.0), 0.1)):
+        echo(f"  {label}:")
+        for line in str(compare_c2d(system, T)).splitlines()[1:]:
+            echo(f"  {line}")
+    echo("")
     os.makedirs(output_dir, exist_ok=True)
     written = _figures(study, os.fspath(output_dir))
     written += _design_figures(acc, iso, os.fspath(output_dir))

@@ -1,0 +1,403 @@
+r"""Zero-order-hold discretisation and fast discrete-time simulation.
+
+With the input held constant over each sampling interval T, the state at the samples
+obeys exactly
+
+.. math:: \mathbf x[k+1] = \boldsymbol\Phi\mathbf x[k] + \boldsymbol\Gamma\mathbf u[k],\qquad
+          \boldsymbol\Phi = e^{\mathbf AT},\quad
+          \boldsymbol\Gamma = \Big(\int_0^T e^{\mathbf A\tau}d\tau\Big)\mathbf B,
+
+which is Eq. 2.99b over one interval. For a second-order system :math:`\boldsymbol\Phi` is the
+book's transition matrix at T (Eqs. 2.22 to 2.25) and
+:math:`\boldsymbol\Gamma = [j_S(T), j_I(T)]^T` per unit of force per unit mass; for a first-order
+system :math:`\Phi = e^{-aT}`, :math:`\Gamma = (1-e^{-aT})/a`. (The book treats the ZOH in its
+Chapter 3, which is not in the seed text; the recursion above is the standard one and is
+what ``control.sample_system(..., method="zoh")`` computes.)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+from scipy import linalg, signal
+
+from . import _validation as _v
+from . import sdof
+from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
+
+__all__ = [
+    "zoh",
+    "zoh_ss",
+    "compare_c2d",
+    "C2DComparison",
+    "simulate",
+    "suggest_sampling_time",
+    "BLOCK_LENGTH",
+]
+
+#: Steps per block of the lifted recursion in :func:`simulate`: the sequential part shrinks
+#: by this factor, the matrix products grow with it.
+BLOCK_LENGTH = 128
+
+
+def _sampling_time(value) -> float:
+    return _v.scalar(value, "sampling_time", _v.positive)
+
+
+def _continuous(system):
+    """(A, B, C, D, labels) of a supported system, continuous time."""
+    import control as ct
+
+    if isinstance(system, (SecondOrderSystem, FirstOrderSystem, MultiDofSystem)):
+        sys = system.ss()
+    elif isinstance(system, ct.StateSpace):
+        sys = system
+    elif isinstance(system, ct.TransferFunction):
+        sys = ct.ss(system)
+    else:
+        raise TypeError(
+            "system must be a SecondOrderSystem, FirstOrderSystem, MultiDofSystem, "
+            f"control.StateSpace or control.TransferFunction; got {type(system).__name__}")
+    if not sys.isctime(strict=True):
+        raise ValueError(f"system must be continuous-time; got dt = {sys.dt!r}")
+    return sys
+
+
+def zoh(system, sampling_time):
+    r"""Zero-order-hold matrices :math:`(\boldsymbol\Phi, \boldsymbol\Gamma)` of a system.
+
+    Parameters
+    ----------
+    system : SecondOrderSystem, FirstOrderSystem, MultiDofSystem, StateSpace or TransferFunction
+        Continuous-time system; the input is the one of its ``ss()`` (force for the
+        mechanical systems).
+    sampling_time : float
+        Sampling interval T, > 0 [s].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        :math:`\boldsymbol\Phi` (n x n) and :math:`\boldsymbol\Gamma` (n x m).
+
+    Notes
+    -----
+    * ``SecondOrderSystem``: :math:`\boldsymbol\Phi` = :func:`mechlti.sdof.transition_matrix`
+      at T and :math:`\boldsymbol\Gamma = [j_S(T), j_I(T)]^T/m` from the closed forms,
+      accurate in every regime and through ζ = 1.
+    * ``FirstOrderSystem``: :math:`\Phi = e^{-aT}`, :math:`\Gamma = b\,h_S(T)`.
+    * Otherwise: the exponential of the augmented matrix,
+      :math:`\exp([[\mathbf A, \mathbf B], [\mathbf 0, \mathbf 0]]T) =
+      [[\boldsymbol\Phi, \boldsymbol\Gamma], [\mathbf 0, \mathbf 1]]` (``scipy.linalg.expm``).
+
+    Examples
+    --------
+    >>> from mechlti import SecondOrderSystem
+    >>> phi, gamma = zoh(SecondOrderSystem(1.0, 2.0, 4.0), 1.0)
+    >>> phi.round(10).tolist(), gamma.ravel().round(10).tolist()
+    ([[0.150574365, 0.2096398148], [-0.8385592593, -0.2687052645]], [0.2123564087, 0.2096398148])
+    """
+    T = _sampling_time(sampling_time)
+    if isinstance(system, SecondOrderSystem):
+        wn, z, m = system.natural_frequency, system.damping_ratio, system.mass
+        phi = sdof.transition_matrix(wn, z, T)  # Eqs. 2.22 to 2.25 at t = T
+        gamma = np.array([[sdof.step_response(wn, z, T)], [sdof.impulse_response(wn, z, T)]]) / m
+        return phi, gamma
+    if isinstance(system, FirstOrderSystem):
+        phi = np.array([[sdof.first_order_impulse_response(system.rate, T)]])
+        gamma = np.array([[system.input_gain * sdof.first_order_step_response(system.rate, T)]])
+        return phi, gamma
+    sys = _continuous(system)
+    A, B = np.asarray(sys.A, float), np.asarray(sys.B, float)
+    n, m = B.shape
+    aug = np.zeros((n + m, n + m))
+    aug[:n, :n] = A * T
+    aug[:n, n:] = B * T
+    e = linalg.expm(aug)
+    return e[:n, :n], e[:n, n:]
+
+
+def zoh_ss(system, sampling_time, *, name: str | None = None):
+    """The zero-order-hold discretisation as a python-control discrete-time system.
+
+    Parameters
+    ----------
+    system : SecondOrderSystem, FirstOrderSystem, MultiDofSystem, StateSpace or TransferFunction
+        Continuous-time system; outputs and signal names are those of its ``ss()``.
+    sampling_time : float
+        Sampling interval T, > 0 [s].
+    name : str, optional
+        Name of the python-control system.
+
+    Returns
+    -------
+    control.StateSpace
+        With ``dt = sampling_time``, :math:`\\boldsymbol\\Phi`, :math:`\\boldsymbol\\Gamma` from
+        :func:`zoh` and the continuous system's C, D.
+    """
+    import control as ct
+
+    phi, gamma = zoh(system, sampling_time)
+    sys = _continuous(system)
+    kw = {} if name is None else {"name": name}
+    return ct.ss(phi, gamma, sys.C, sys.D, float(sampling_time), inputs=sys.input_labels,
+                 outputs=sys.output_labels, states=sys.state_labels, **kw)
+
+
+@dataclass(frozen=True)
+class C2DComparison:
+    """Largest differences between mechlti's ZOH matrices and python-control's and scipy's.
+
+    ``*_abs`` is the largest absolute difference of the entries; ``*_rel`` the same divided
+    by the largest entry of mechlti's matrix.
+    """
+
+    sampling_time: float
+    phi_control_abs: float
+    phi_control_rel: float
+    gamma_control_abs: float
+    gamma_control_rel: float
+    phi_scipy_abs: float
+    phi_scipy_rel: float
+    gamma_scipy_abs: float
+    gamma_scipy_rel: float
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    def __str__(self) -> str:
+        rows = [("control.sample_system", self.phi_control_abs, self.phi_control_rel,
+                 self.gamma_control_abs, self.gamma_control_rel),
+                ("scipy.signal.cont2discrete", self.phi_scipy_abs, self.phi_scipy_rel,
+                 self.gamma_scipy_abs, self.gamma_scipy_rel)]
+        out = [f"ZOH with T = {self.sampling_time:g} s: mechlti against",
+               f"  {'':<28}" + "".join(f"{h:>11}" for h in ("Phi abs", "Phi rel", "Gamma abs",
+                                                            "Gamma rel"))]
+        for name, *vals in rows:
+            out.append(f"  {name:<28}" + "".join(f"{v:>11.1e}" for v in vals))
+        return "\n".join(out)
+
+
+def compare_c2d(system, sampling_time) -> C2DComparison:
+    """Compare :func:`zoh` with ``control.sample_system`` and ``scipy.signal.cont2discrete``.
+
+    Parameters
+    ----------
+    system : SecondOrderSystem, FirstOrderSystem, MultiDofSystem, StateSpace or TransferFunction
+        Continuous-time system.
+    sampling_time : float
+        Sampling interval, > 0 [s].
+
+    Returns
+    -------
+    C2DComparison
+        Printable as a table; ``to_dict()`` for the numbers.
+
+    Examples
+    --------
+    >>> from mechlti import SecondOrderSystem
+    >>> report = compare_c2d(SecondOrderSystem(1.0, 0.2, 4.0), 0.01)
+    >>> report.phi_control_rel < 1e-13
+    True
+    """
+    import control as ct
+
+    T = _sampling_time(sampling_time)
+    phi, gamma = zoh(system, T)
+    sys = _continuous(system)
+    d = ct.sample_system(sys, T, method="zoh")
+    ad, bd, *_ = signal.cont2discrete((sys.A, sys.B, sys.C, sys.D), T, method="zoh")
+
+    def diff(a, b):
+        err = float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
+        return err, err / max(float(np.max(np.abs(a))), np.finfo(float).tiny)
+
+    return C2DComparison(T, *diff(phi, d.A), *diff(gamma, d.B), *diff(phi, ad), *diff(gamma, bd))
+
+
+def suggest_sampling_time(system, *, samples_per_period: float = 20.0) -> float:
+    r"""A sampling time that resolves the fastest dynamics of a system.
+
+    Parameters
+    ----------
+    system : SecondOrderSystem, FirstOrderSystem, MultiDofSystem, StateSpace or TransferFunction
+        Continuous-time system.
+    samples_per_period : float, optional
+        Samples per period of the fastest mode, > 1 [-].
+
+    Returns
+    -------
+    float
+        :math:`T = 2\pi/(N\,|\lambda|_{max})` [s], where :math:`|\lambda|_{max}` is the largest
+        eigenvalue modulus of A: :math:`\omega_n` for an underdamped second-order system
+        (whose damped period is :math:`2\pi/\omega_d \ge 2\pi/\omega_n`), the fast decay rate
+        :math:`(\zeta+\sqrt{\zeta^2-1})\omega_n` when overdamped, a for a first-order one.
+
+    Notes
+    -----
+    With a zero-order hold, the response at the samples is exact for inputs that are
+    constant over each interval; for smooth inputs the hold itself errs by O(T) (the input
+    lags half a sample), so the error falls linearly with T: see
+    ``docs/discretization.md``.
+
+    Examples
+    --------
+    >>> from mechlti import SecondOrderSystem
+    >>> round(suggest_sampling_time(SecondOrderSystem(1.0, 0.1, 4.0 * 3.141592653589793**2)), 6)
+    0.05
+    """
+    n = _v.scalar(samples_per_period, "samples_per_period", _v.positive)
+    if not n > 1:
+        raise ValueError(f"samples_per_period must be > 1; got {n!r}")
+    if isinstance(system, SecondOrderSystem):
+        z, wn = system.damping_ratio, system.natural_frequency
+        fastest = wn if z <= 1 else (z + math.sqrt((z - 1) * (z + 1))) * wn
+    else:
+        A = np.asarray(_continuous(system).A, float)
+        fastest = float(np.max(np.abs(np.linalg.eigvals(A)))) if A.size else 0.0
+    if fastest == 0.0:
+        raise ValueError("system has no dynamics to resolve (all eigenvalues are 0); "
+                         "choose the sampling time from the input instead")
+    return 2.0 * math.pi / (n * fastest)
+
+
+# ----------------------------------------------------------------------------------------
+# simulation
+# ----------------------------------------------------------------------------------------
+
+
+def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH):
+    """The dense recursion, lifted to blocks of L steps so that it runs as matrix products.
+
+    Over a block starting at sample k0 with state x_b,
+    ``x[k0 + j] = Phi^j x_b + sum_{i<j} Phi^(j-1-i) Gamma u[k0 + i]``: the outputs of all
+    blocks are ``O @ X_starts + T @ U_blocks`` (O stacks C Phi^j, T is the block-Toeplitz
+    matrix of the Markov parameters C Phi^l Gamma, plus D), and the block starts obey
+    ``x_(b+1) = Phi^L x_b + R u_b`` with R = [Phi^(L-1) Gamma ... Gamma]: N/L small steps
+    instead of N. The arithmetic is that of the dense recursion, regrouped; it needs no
+    eigen-decomposition, so it holds for defective and ill-conditioned Phi alike.
+    """
+    n, m = gamma.shape
+    N = u.shape[1]
+    L = max(1, min(block, N))
+    nb = -(-N // L)
+    ub = np.zeros((m, nb * L))
+    ub[:, :N] = u
+    # U[:, b] stacks u[:, bL], u[:, bL + 1], ..., u[:, bL + L - 1]
+    U = ub.reshape(m, nb, L).transpose(2, 0, 1).reshape(L * m, nb)
+    pg = [gamma]  # Phi^l Gamma, l = 0 .. L - 1
+    for _ in range(L - 1):
+        pg.append(phi @ pg[-1])
+    drive = np.hstack(pg[::-1]) @ U  # R @ U, R = [Phi^(L-1) Gamma, ..., Gamma]
+    phiL = np.eye(n)
+    sq, e = phi, L
+    while e:  # Phi^L by repeated squaring
+        if e & 1:
+            phiL = phiL @ sq
+        sq, e = sq @ sq, e >> 1
+    X = np.empty((n, nb))
+    xb = np.asarray(x0, dtype=float)
+    for b in range(nb):  # N / L sequential steps
+        X[:, b] = xb
+        xb = phiL @ xb + drive[:, b]
+    lag = np.subtract.outer(np.arange(L), np.arange(L)) - 1  # j - 1 - i
+
+    def outputs(Cm, Dm):
+        q = Cm.shape[0]
+        rows = [Cm]  # C Phi^j, j = 0 .. L - 1
+        for _ in range(L - 1):
+            rows.append(rows[-1] @ phi)
+        markov = np.stack([Cm @ g for g in pg])  # (L, q, m): C Phi^l Gamma
+        T4 = np.zeros((L, L, q, m))
+        below = lag >= 0
+        T4[below] = markov[lag[below]]
+        T4[np.arange(L), np.arange(L)] = Dm
+        T = T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
+        Y = np.vstack(rows) @ X + T @ U  # row j q + r: signal r at sample b L + j
+        return Y.reshape(L, q, nb).transpose(1, 2, 0).reshape(q, nb * L)[:, :N]
+
+    y = outputs(C, D)
+    x = outputs(np.eye(n), np.zeros((n, m))) if return_states else None
+    return y, x
+
+
+def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False):
+    r"""Discrete-time response to a sampled input held constant over each interval (ZOH).
+
+    Parameters
+    ----------
+    system : SecondOrderSystem, FirstOrderSystem, MultiDofSystem, StateSpace or TransferFunction
+        Continuous-time system; outputs and signal names are those of its ``ss()``.
+    sampling_time : float
+        Sampling interval T, > 0 [s].
+    u : array_like
+        Input samples: shape (N,) for one input, (m, N) for m inputs (python-control's
+        convention). Sample k is held on :math:`[kT, (k+1)T)` [unit of the input].
+    x0 : array_like, optional
+        Initial state, zeros by default [unit of the state].
+    return_states : bool, optional
+        Also return the states (n x N numbers; off by default because a large system over a
+        long horizon makes many).
+
+    Returns
+    -------
+    control.TimeResponseData
+        ``time`` :math:`kT`, ``outputs`` :math:`\mathbf C\mathbf x[k] + \mathbf D\mathbf u[k]`,
+        ``inputs``, and ``states`` when asked for (otherwise an empty, 0 x N, record).
+
+    Notes
+    -----
+    Exact at the samples for piecewise-constant inputs. The recursion
+    :math:`\mathbf x[k+1] = \boldsymbol\Phi\mathbf x[k] + \boldsymbol\Gamma\mathbf u[k]` is
+    not run as a Python loop over samples: it is lifted to blocks of
+    :data:`BLOCK_LENGTH` steps, within which states and outputs are matrix products of
+    the powers :math:`\boldsymbol\Phi^j` and the Markov parameters
+    :math:`\mathbf C\boldsymbol\Phi^l\boldsymbol\Gamma` with the block's inputs, leaving a
+    sequential recursion over the block starts only. It is the dense recursion regrouped
+    (agreement to rounding, about 1e-13 relative), for any :math:`\boldsymbol\Phi`: no
+    eigen-decomposition, so nothing to fall back from when :math:`\boldsymbol\Phi` is
+    defective. See ``docs/discretization.md`` for why this beat a modal decomposition.
+
+    Examples
+    --------
+    A constant input gives the step response at the samples:
+
+    >>> import numpy as np
+    >>> from mechlti import SecondOrderSystem
+    >>> s = SecondOrderSystem(1.0, 0.4, 4.0)
+    >>> r = simulate(s, 0.1, np.ones(31))
+    >>> bool(np.allclose(r.outputs, s.step_response(r.time), rtol=1e-12, atol=1e-15))
+    True
+    """
+    import control as ct
+
+    T = _sampling_time(sampling_time)
+    sys = _continuous(system)
+    phi, gamma = zoh(system, T)
+    n, m = gamma.shape
+    ua = _v.real(u, "u")
+    if ua.ndim == 1 and m == 1:
+        ua = ua[np.newaxis, :]
+    if ua.ndim != 2 or ua.shape[0] != m:
+        raise ValueError(f"u must have shape (N,) for one input or ({m}, N) for {m} inputs; "
+                         f"got shape {np.shape(u)}")
+    N = ua.shape[1]
+    if N < 1:
+        raise ValueError("u must hold at least one sample; got 0")
+    if x0 is None:
+        x0a = np.zeros(n)
+    else:
+        x0a = _v.real(x0, "x0").reshape(-1)
+        if x0a.size != n:
+            raise ValueError(f"x0 must hold {n} states; got {x0a.size}")
+    C, D = np.asarray(sys.C, float), np.asarray(sys.D, float)
+    y, x = _lifted(phi, gamma, C, D, ua, x0a, return_states)
+    if not return_states:  # an empty state record: python-control's object needs an array
+        x = np.empty((0, N))
+    labels = {"state_labels": sys.state_labels if return_states else []}
+    return ct.TimeResponseData(
+        np.arange(N) * T, y, x, ua,
+        issiso=(sys.ninputs == 1 and sys.noutputs == 1), output_labels=sys.output_labels,
+        input_labels=sys.input_labels, sysname=sys.name, return_x=return_states,
+        title=f"ZOH simulation of {sys.name}, T = {T:g} s", **labels)
