@@ -8,6 +8,10 @@ harmonic
     Harmonic response, magnification factors, transmissibility (Section 2.7).
 instruments
     Accelerometer, seismograph, velocity meter and isolator design (Section 2.7.7).
+periodic
+    Fourier series and the periodic response (Section 2.8).
+coulomb
+    Mass and spring with Coulomb friction (Section 2.9).
 discrete
     Zero-order-hold discretisation from the closed forms, and fast simulation.
 identify
@@ -22,7 +26,7 @@ Importing mechlti imports numpy and scipy only: python-control and matplotlib lo
 when a function needs them, sympy never at import.
 """
 
-from . import discrete, harmonic, identify, instruments, sdof
+from . import coulomb, discrete, harmonic, identify, instruments, periodic, sdof
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __version__ = "0.1.0"
@@ -35,6 +39,8 @@ __all__ = [
     "discrete",
     "harmonic",
     "instruments",
+    "periodic",
+    "coulomb",
     "identify",
     "__version__",
 ]

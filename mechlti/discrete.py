@@ -74,7 +74,7 @@ def zoh(system, sampling_time):
         Continuous-time system; the input is the one of its ``ss()`` (force for the
         mechanical systems).
     sampling_time : float
-        Sampling interval T, > 0 [s].
+        Sampling interval T, > 0 [s]
 
     Returns
     -------
@@ -126,7 +126,7 @@ def zoh_ss(system, sampling_time, *, name: str | None = None):
     system : SecondOrderSystem, FirstOrderSystem, MultiDofSystem, StateSpace or TransferFunction
         Continuous-time system; outputs and signal names are those of its ``ss()``.
     sampling_time : float
-        Sampling interval T, > 0 [s].
+        Sampling interval T, > 0 [s]
     name : str, optional
         Name of the python-control system.
 
@@ -187,7 +187,7 @@ def compare_c2d(system, sampling_time) -> C2DComparison:
     system : SecondOrderSystem, FirstOrderSystem, MultiDofSystem, StateSpace or TransferFunction
         Continuous-time system.
     sampling_time : float
-        Sampling interval, > 0 [s].
+        Sampling interval, > 0 [s]
 
     Returns
     -------
@@ -224,7 +224,7 @@ def suggest_sampling_time(system, *, samples_per_period: float = 20.0) -> float:
     system : SecondOrderSystem, FirstOrderSystem, MultiDofSystem, StateSpace or TransferFunction
         Continuous-time system.
     samples_per_period : float, optional
-        Samples per period of the fastest mode, > 1 [-].
+        Samples per period of the fastest mode, > 1 [-]
 
     Returns
     -------
@@ -330,12 +330,12 @@ def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False):
     system : SecondOrderSystem, FirstOrderSystem, MultiDofSystem, StateSpace or TransferFunction
         Continuous-time system; outputs and signal names are those of its ``ss()``.
     sampling_time : float
-        Sampling interval T, > 0 [s].
+        Sampling interval T, > 0 [s]
     u : array_like
         Input samples: shape (N,) for one input, (m, N) for m inputs (python-control's
-        convention). Sample k is held on :math:`[kT, (k+1)T)` [unit of the input].
+        convention). Sample k is held on :math:`[kT, (k+1)T)` [unit of the input]
     x0 : array_like, optional
-        Initial state, zeros by default [unit of the state].
+        Initial state, zeros by default [unit of the state]
     return_states : bool, optional
         Also return the states (n x N numbers; off by default because a large system over a
         long horizon makes many).

@@ -759,14 +759,14 @@ class MultiDofSystem:
     Parameters
     ----------
     mass : array_like
-        Mass matrix M, n x n, symmetric positive definite [kg].
+        Mass matrix M, n x n, symmetric positive definite [kg]
     damping : array_like
-        Damping matrix C, n x n, symmetric [N·s/m].
+        Damping matrix C, n x n, symmetric [N·s/m]
     stiffness : array_like
-        Stiffness matrix K, n x n, symmetric positive semidefinite [N/m].
+        Stiffness matrix K, n x n, symmetric positive semidefinite [N/m]
     input_matrix : array_like, optional
         E, n x m, mapping the m inputs to generalised forces; the identity (a force on each
-        degree of freedom) by default [-].
+        degree of freedom) by default [-]
 
     Notes
     -----
@@ -839,7 +839,7 @@ class MultiDofSystem:
 
     @property
     def natural_frequencies(self) -> np.ndarray:
-        """Undamped natural frequencies, ascending, :math:`\\sqrt{\\lambda(\\mathbf K, \\mathbf M)}` [rad/s].
+        """Undamped natural frequencies, ascending, :math:`\\sqrt{\\lambda(\\mathbf K, \\mathbf M)}` [rad/s]
         """
         from scipy import linalg
 

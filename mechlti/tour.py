@@ -229,6 +229,24 @@ def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
         for line in str(compare_c2d(system, T)).splitlines()[1:]:
             echo(f"  {line}")
     echo("")
+    from . import coulomb, periodic
+
+    w0 = 100 * 2 * math.pi / 60
+    theta = 2 * np.pi * np.arange(8) / 8
+    slider = 0.1 * np.cos(theta) + 0.2 * np.sqrt(1 - 0.25 * np.sin(theta) ** 2)
+    coeffs = periodic.fourier_coefficients(slider, 2 * math.pi / w0, 4, convention="book")
+    housing = SecondOrderSystem.from_natural_frequency(250 * 2 * math.pi / 60, 0.2, mass=210.0)
+    force = periodic.transmitted_force(housing, coeffs.derivative(2).scaled(-10.0),
+                                       t=np.linspace(0, 2 * math.pi / w0, 6001))
+    echo("Periodic response (Ex. 2.8.6): the compressor passes to its foundation a force of")
+    echo(f"  harmonics {np.round(force.amplitudes, 3).tolist()} N, peak "
+         f"{force.response.max():.3f} N, rms {force.rms:.3f} N (book: peak 256.3 N)")
+    rest = coulomb.coulomb_response(1.0, 100.0, 1.0, [0.0], 0.105)
+    echo("Coulomb friction (Section 2.9): m = 1 kg, k = 100 N/m, friction 1 N, x0 = 0.105 m")
+    echo(f"  stops at {np.round(rest.rest_positions, 4).tolist()} m, for good after "
+         f"{rest.half_cycles} half cycles at t = {rest.stop_time:.4f} s")
+    echo("  (examples/plot_compressor_foundation.py and examples/plot_coulomb_decay.py plot them)")
+    echo("")
     os.makedirs(output_dir, exist_ok=True)
     written = _figures(study, os.fspath(output_dir))
     written += _design_figures(acc, iso, os.fspath(output_dir))

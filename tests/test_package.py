@@ -8,7 +8,7 @@ import sys
 import pytest
 
 import mechlti
-from mechlti import harmonic, identify, instruments, plotting, sdof, systems
+from mechlti import coulomb, discrete, harmonic, identify, instruments, periodic, plotting, sdof, systems
 
 
 def test_import_is_light_quiet_and_pure():
@@ -50,18 +50,20 @@ def test_plotting_leaves_global_state_alone():
 PUBLIC = [getattr(sdof, n) for n in sdof.__all__ if inspect.isfunction(getattr(sdof, n))]
 PUBLIC += [getattr(identify, n) for n in identify.__all__]
 PUBLIC += [getattr(harmonic, n) for n in harmonic.__all__ if inspect.isfunction(getattr(harmonic, n))]
-PUBLIC += [getattr(instruments, n) for n in instruments.__all__
-           if inspect.isfunction(getattr(instruments, n))]
+for module in (instruments, discrete, periodic, coulomb):
+    PUBLIC += [getattr(module, n) for n in module.__all__ if inspect.isfunction(getattr(module, n))]
 PUBLIC += [getattr(plotting, n) for n in plotting.__all__]
-for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem, instruments.Accelerometer,
-            instruments.Seismograph, instruments.VelocityMeter, instruments._Instrument):
+for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem, systems.MultiDofSystem,
+            instruments.Accelerometer, instruments.Seismograph, instruments.VelocityMeter,
+            instruments._Instrument, periodic.FourierCoefficients):
     PUBLIC += [m for n, m in vars(cls).items() if not n.startswith("_")
                and (inspect.isfunction(m) or isinstance(m, classmethod))]
 
 # parameters whose description need not end with a unit: options and objects
 NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system", "ax",
            "axes", "kind", "echo", "figure", "path", "nrows", "sharex", "f", "u", "force",
-           "x0", "v0", "part", "db", "design"}
+           "x0", "v0", "part", "db", "design", "coefficients", "dofs", "return_states",
+           "convention", "endpoint", "harmonics", "order", "samples_per_period"}
 
 
 def _params(func):
