@@ -15,7 +15,10 @@ coulomb
 discrete
     Zero-order-hold discretisation from the closed forms, and fast simulation.
 identify
-    Damping identification (logarithmic decrement).
+    Damping identification from records: logarithmic decrement, free-decay fit,
+    half-power points and FRF fit.
+records
+    Time records and FRFs from CSV and UFF files.
 systems
     :class:`SecondOrderSystem` and :class:`FirstOrderSystem`, thin holders of physical
     parameters that build python-control objects.
@@ -26,7 +29,7 @@ Importing mechlti imports numpy and scipy only: python-control and matplotlib lo
 when a function needs them, sympy never at import.
 """
 
-from . import coulomb, discrete, harmonic, identify, instruments, periodic, sdof
+from . import coulomb, discrete, harmonic, identify, instruments, periodic, records, sdof
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __version__ = "0.1.0"
@@ -42,5 +45,6 @@ __all__ = [
     "periodic",
     "coulomb",
     "identify",
+    "records",
     "__version__",
 ]

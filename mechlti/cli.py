@@ -12,6 +12,8 @@ import math
 import os
 import sys
 
+import numpy as np
+
 from . import __version__
 
 __all__ = ["main"]
@@ -97,6 +99,34 @@ def _build_parser() -> argparse.ArgumentParser:
     i.add_argument("--damping-ratio", type=float, default=0.1, metavar="Z",
                    help="damping ratio of the mount (default: %(default)s)")
     common(i, instrument=False)
+
+    ident = sub.add_parser("identify", help="identify natural frequency and damping from a file",
+                           description="Identify natural frequency and damping ratio from a "
+                           "free-decay record or an FRF, read from CSV or UFF (type 58).")
+    what = ident.add_subparsers(dest="source", metavar="SOURCE", parser_class=_Parser,
+                                required=True)
+    dec = what.add_parser("decay", help="a free-decay time record")
+    dec.add_argument("file", metavar="FILE", help="CSV file, or .uff/.unv")
+    dec.add_argument("--time", default="0", metavar="COL", help="time column, index or name")
+    dec.add_argument("--signal", default="1", metavar="COL",
+                     help="record column, index or name")
+    dec.add_argument("--record", type=int, metavar="N", help="UFF record index")
+    fr = what.add_parser("frf", help="a frequency-response function")
+    fr.add_argument("file", metavar="FILE", help="CSV file, or .uff/.unv")
+    fr.add_argument("--frequency", default="0", metavar="COL", help="frequency column")
+    fr.add_argument("--real", default="1", metavar="COL", help="real-part column")
+    fr.add_argument("--imag", default="2", metavar="COL", help="imaginary-part column")
+    fr.add_argument("--magnitude", metavar="COL",
+                    help="magnitude column instead of real and imaginary parts")
+    fr.add_argument("--record", type=int, metavar="N", help="UFF record index")
+    fr.add_argument("--kind", default="receptance",
+                    choices=["receptance", "mobility", "accelerance"])
+    fr.add_argument("--hz", action="store_true", help="frequencies in Hz (default: rad/s)")
+    fr.add_argument("--band", type=float, nargs=2, metavar=("LOW", "HIGH"),
+                    help="fit only inside this band (units of the file)")
+    for p in (dec, fr):
+        p.add_argument("--plot", metavar="FILE.png", help="write the data with the fit over it")
+        p.add_argument("--json", action="store_true", help="print the results as JSON")
     return parser
 
 
@@ -197,9 +227,60 @@ def _design(args) -> int:
     return 0
 
 
+def _identify(args) -> int:
+    from . import identify, records
+
+    if args.plot is not None:
+        _check_png_target(args.plot)
+    out = {}
+    if args.source == "decay":
+        t, x = records.read_time_record(args.file, time=args.time, signal=args.signal,
+                                        record=args.record)
+        fit = identify.fit_free_decay(t, x)
+        out["fit"] = fit
+        try:
+            out["decrement"] = identify.logarithmic_decrement(t, x)
+        except ValueError as exc:
+            out["decrement"] = f"not applicable: {exc}"
+        if args.plot is not None:
+            from .plotting import plot_decay_fit, save_figure
+
+            save_figure(plot_decay_fit(t, x, fit)["fit"].figure, args.plot)
+    else:
+        f, H = records.read_frf(args.file, frequency=args.frequency, real=args.real,
+                                imag=args.imag, magnitude=args.magnitude, record=args.record)
+        try:
+            out["half_power"] = identify.half_power(f, H, kind=args.kind, hz=args.hz)
+        except ValueError as exc:
+            out["half_power"] = f"not applicable: {exc}"
+        if np.iscomplexobj(H):
+            fit = identify.fit_frf(f, H, kind=args.kind, band=args.band, hz=args.hz)
+            out["fit"] = fit
+            if args.plot is not None:
+                from .plotting import plot_frf_fit, save_figure
+
+                w = f * (2 * math.pi if args.hz else 1.0)
+                save_figure(plot_frf_fit(w, H, fit)["fit"][0].figure, args.plot)
+        elif args.plot is not None:
+            raise ValueError("--plot needs a complex FRF (real and imaginary parts)")
+    if args.json:
+        data = {k: (v.to_dict() if hasattr(v, "to_dict") else v) for k, v in out.items()}
+        print(json.dumps(_json_safe(data), indent=2))
+        return 0
+    for key, value in out.items():
+        print(f"[{key.replace('_', ' ')}]")
+        print(value)
+        print()
+    if args.plot is not None:
+        print(f"plot written to {args.plot}")
+    return 0
+
+
 def _json_safe(obj):
     if isinstance(obj, dict):
         return {k: _json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, list):
+        return [_json_safe(v) for v in obj]
     if isinstance(obj, float) and not math.isfinite(obj):
         return None if math.isnan(obj) else ("inf" if obj > 0 else "-inf")
     return obj
@@ -228,6 +309,8 @@ def main(argv=None) -> int:
             return 0
         if args.command == "design":
             return _design(args)
+        if args.command == "identify":
+            return _identify(args)
         return _sdof(args)
     except _UsageError as exc:
         print(f"mechlti: error: {exc} (see 'mechlti --help')", file=sys.stderr)

@@ -1,16 +1,40 @@
-r"""Damping identification (Angeles, Section 2.3.2.1).
+r"""Damping identification from measured records (Angeles, Sections 2.3.2.1, 1.7, 2.7.5).
 
 The logarithmic decrement of a free decay is :math:`\delta = \ln(x_k/x_{k+1})`, the
-logarithm of the ratio of two successive peaks one damped period apart.
+logarithm of the ratio of two successive peaks one damped period apart (Eq. 2.26). This
+module finds it in real records (noisy, offset, starting anywhere in a cycle, coarsely
+sampled), fits the closed-form free response, and identifies natural frequency and damping
+from frequency-response functions by half-power points or by a least-squares fit.
 """
 
 from __future__ import annotations
 
+import math
+from dataclasses import asdict, dataclass
+from typing import Literal, get_args
+
 import numpy as np
+from scipy import optimize
 
 from . import _validation as _v
 
-__all__ = ["decrement_from_damping_ratio", "damping_ratio_from_decrement"]
+__all__ = [
+    "decrement_from_damping_ratio",
+    "damping_ratio_from_decrement",
+    "logarithmic_decrement",
+    "DecrementResult",
+    "fit_free_decay",
+    "FreeDecayFit",
+    "half_power",
+    "HalfPowerResult",
+    "fit_frf",
+    "FRFFit",
+    "equivalent_viscous_damping",
+    "hysteretic_coefficient",
+    "FRFKind",
+]
+
+FRFKind = Literal["receptance", "mobility", "accelerance"]
 
 _TWO_PI = 2.0 * np.pi
 
@@ -96,3 +120,783 @@ def damping_ratio_from_decrement(decrement, *, approximate: bool = False):
     else:
         out = d0 / np.hypot(_TWO_PI, d0)  # Eq. 2.27
     return _v.finish(np.asarray(out), d0)
+
+
+# ----------------------------------------------------------------------------------------
+# results
+# ----------------------------------------------------------------------------------------
+
+
+class _Result:
+    """Readable str and to_dict for the frozen result dataclasses."""
+
+    _units: dict = {}
+
+    def to_dict(self) -> dict:
+        return {k: (v.tolist() if isinstance(v, np.ndarray) else v)
+                for k, v in asdict(self).items()}
+
+    def __str__(self) -> str:
+        rows = []
+        for k, v in self.to_dict().items():
+            if isinstance(v, list):
+                continue
+            unit = self._units.get(k, "")
+            text = f"{v:.6g}" if isinstance(v, float) else str(v)
+            rows.append((k.replace("_", " "), f"{text} {unit}".rstrip()))
+        width = max(len(k) for k, _ in rows)
+        return "\n".join(f"{k:<{width}}  {v}" for k, v in rows)
+
+
+@dataclass(frozen=True)
+class DecrementResult(_Result):
+    """Logarithmic decrement of a free-decay record, and what follows from it.
+
+    ``*_std`` are one-standard-deviation uncertainties from the scatter of the peaks about
+    the fitted exponential (``nan`` when only two peaks were used).
+    """
+
+    decrement: float
+    decrement_std: float
+    damping_ratio: float
+    damping_ratio_std: float
+    damped_frequency: float
+    natural_frequency: float
+    offset: float
+    peaks_used: int
+    method: str
+    peak_times: np.ndarray
+    peak_values: np.ndarray
+
+    _units = {"damped_frequency": "rad/s", "natural_frequency": "rad/s"}
+
+
+@dataclass(frozen=True)
+class FreeDecayFit(_Result):
+    """Least-squares fit of the closed-form free response (plus an offset) to a record."""
+
+    natural_frequency: float
+    natural_frequency_std: float
+    damping_ratio: float
+    damping_ratio_std: float
+    x0: float
+    v0: float
+    offset: float
+    regime: str
+    residual_rms: float
+    r_squared: float
+    samples: int
+
+    _units = {"natural_frequency": "rad/s", "natural_frequency_std": "rad/s"}
+
+    def model(self, t):
+        """The fitted response at times t (measured from the record's first time) [s]
+
+        Parameters
+        ----------
+        t : array_like
+            Time since the start of the record [s]
+        """
+        from . import sdof
+
+        return self.offset + sdof.free_response(self.natural_frequency, self.damping_ratio, t,
+                                                self.x0, self.v0)
+
+
+@dataclass(frozen=True)
+class HalfPowerResult(_Result):
+    """Natural frequency and damping ratio from the half-power points of an FRF."""
+
+    natural_frequency: float
+    damping_ratio: float
+    damping_ratio_approximate: float
+    peak_frequency: float
+    peak_magnitude: float
+    lower_frequency: float
+    upper_frequency: float
+    kind: str
+
+    _units = {"natural_frequency": "rad/s", "peak_frequency": "rad/s",
+              "lower_frequency": "rad/s", "upper_frequency": "rad/s"}
+
+
+@dataclass(frozen=True)
+class FRFFit(_Result):
+    """Least-squares fit of a single-dof FRF to complex data."""
+
+    natural_frequency: float
+    damping_ratio: float
+    modal_constant: complex
+    kind: str
+    relative_residual: float
+    r_squared: float
+    samples: int
+
+    _units = {"natural_frequency": "rad/s"}
+
+    def to_dict(self) -> dict:
+        d = super().to_dict()
+        d["modal_constant"] = {"real": self.modal_constant.real, "imag": self.modal_constant.imag}
+        return d
+
+    def model(self, frequency):
+        """The fitted FRF at angular frequencies [rad/s]
+
+        Parameters
+        ----------
+        frequency : array_like
+            Angular frequency [rad/s]
+        """
+        w = np.asarray(frequency, dtype=float)
+        return self.modal_constant * _frf_shape(w, self.natural_frequency, self.damping_ratio,
+                                                _KIND_POWER[self.kind])
+
+
+# ----------------------------------------------------------------------------------------
+# free decay
+# ----------------------------------------------------------------------------------------
+
+
+def _record(t, x):
+    t = _v.real(t, "t")
+    x = _v.real(x, "x")
+    if t.ndim != 1 or x.shape != t.shape:
+        raise ValueError(f"t and x must be 1-D and of one length; got shapes {t.shape} and "
+                         f"{x.shape}")
+    if t.size < 8:
+        raise ValueError(f"the record is too short: got {t.size} samples, need at least 8")
+    bad = np.flatnonzero(np.diff(t) <= 0)
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(f"t must be strictly increasing; got t[{i}] = {float(t[i])!r} and "
+                         f"t[{i + 1}] = {float(t[i + 1])!r}")
+    if np.ptp(x) == 0:
+        raise ValueError("x is constant: there is no response to identify")
+    return t, x
+
+
+def _dominant_period(t, x):
+    """Period of the strongest spectral line of x (zero-padded FFT, parabolic peak)."""
+    h = float(np.median(np.diff(t)))
+    y = np.diff(x)  # the difference takes out the offset and the slow drift of a decay
+    n = 1 << int(np.ceil(np.log2(8 * y.size)))
+    spec = np.abs(np.fft.rfft(y * np.hanning(y.size), n))
+    k = int(np.argmax(spec[1:])) + 1
+    if k >= spec.size - 1:
+        return None
+    a, b, c = np.log(spec[k - 1:k + 2] + 1e-300)
+    shift = 0.5 * (a - c) / (a - 2 * b + c) if (a - 2 * b + c) != 0 else 0.0
+    f = (k + shift) / (n * h)
+    return 1.0 / f if f > 0 else None
+
+
+def _prony(t, x, period=None):
+    """Second-order linear prediction with a constant, at a lag of a quarter period:
+    x[k] = a1 x[k - L] + a2 x[k - 2L] + c (Prony's method).
+
+    A lag of about a quarter of the dominant period keeps the regression well conditioned
+    under noise (at one sample it would mostly fit the noise). Returns the two continuous
+    eigenvalues, the offset c / (1 - a1 - a2) and the noise level from the prediction
+    residual, or None when the fit is degenerate.
+    """
+    h = float(np.median(np.diff(t)))
+    if period is None:
+        period = _dominant_period(t, x)
+    out = None
+    for _ in range(3):  # the lag follows the period found by the previous pass
+        lag = 1 if period is None else int(min(max(round(0.25 * period / h), 1),
+                                               (x.size - 3) // 2))
+        X = np.column_stack([x[lag:-lag], x[:-2 * lag], np.ones(x.size - 2 * lag)])
+        coef, *_ = np.linalg.lstsq(X, x[2 * lag:], rcond=None)
+        a1, a2, c = coef
+        resid = x[2 * lag:] - X @ coef
+        noise = float(np.std(resid) / math.sqrt(1 + a1 * a1 + a2 * a2))
+        roots = np.roots([1.0, -a1, -a2]).astype(complex)
+        if np.any(roots == 0) or abs(1 - a1 - a2) < 1e-300:
+            return out
+        lam = np.log(roots) / (lag * h)
+        out = lam, float(c / (1 - a1 - a2)), noise
+        w = float(np.max(np.abs(lam.imag)))
+        if w == 0 or (period is not None and abs(2 * np.pi / w - period) < 0.01 * period):
+            break
+        period = 2 * np.pi / w
+    return out
+
+
+def _window_fit(t, x, centre, w, half, sigma=0.0):
+    """e^(-sigma tau) (a cos(w tau) + b sin(w tau)) + c over |tau| <= half, tau = t - centre."""
+    win = np.abs(t - centre) <= half
+    tau = t[win] - centre
+    env = np.exp(-sigma * tau)
+    M = np.column_stack([env * np.cos(w * tau), env * np.sin(w * tau), np.ones_like(tau)])
+    coef, *_ = np.linalg.lstsq(M, x[win], rcond=None)
+    return coef, int(win.sum())
+
+
+def logarithmic_decrement(t, x, *, cycles=None) -> DecrementResult:
+    r"""Logarithmic decrement of a free-decay record, robust to noise and offset.
+
+    Parameters
+    ----------
+    t : array_like
+        Times, 1-D, strictly increasing (nearly uniform) [s]
+    x : array_like
+        The record, any units, one sample per time [unit of x]
+    cycles : int, optional
+        Use the first peak and the one ``cycles`` periods later (Eq. 2.29), as the book
+        does; by default a least-squares fit of :math:`\ln|x_i|` over all peaks.
+
+    Returns
+    -------
+    DecrementResult
+
+    Notes
+    -----
+    1. A second-order linear predictor with a constant,
+       :math:`x_k = a_1x_{k-1} + a_2x_{k-2} + c`, fitted by least squares (Prony's method),
+       gives the period, the static offset :math:`c/(1-a_1-a_2)` and, from its residual,
+       the noise level.
+    2. The extremes of both signs are found, at least 0.35 period apart, refined by a
+       parabola through the three samples around each, and numbered by half cycles; the
+       damped period :math:`T_d` is twice the slope of their times against their numbers.
+    3. Each extreme's amplitude is fitted, :math:`a\cos\omega_d\tau + b\sin\omega_d\tau + c`
+       by least squares over the whole period centred on it: the noise averages out and
+       the local constant takes the offset; amplitudes are used while they stand 5
+       standard errors above the noise.
+    4. The weighted least-squares slope of :math:`\ln r_n` against time is
+       :math:`-\zeta\omega_n`, and :math:`\delta = \zeta\omega_nT_d` (Eq. 2.26). Both signs
+       count, so each half cycle gives a point.
+    5. :math:`\zeta = \delta/\sqrt{4\pi^2+\delta^2}` (Eq. 2.27), :math:`\omega_d = 2\pi/T_d`,
+       :math:`\omega_n = \omega_d/\sqrt{1-\zeta^2}`.
+
+    Raises
+    ------
+    ValueError
+        For records with fewer than three extremes above the noise (too short, no
+        oscillation, overdamped): the message suggests :func:`fit_free_decay`.
+
+    References
+    ----------
+    Angeles (2011), Eqs. 2.26 to 2.29; Examples 2.3.2 and 2.4.2.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mechlti import sdof
+    >>> t = np.linspace(0, 10, 2001)
+    >>> x = 0.3 + sdof.free_response(2 * np.pi, 0.05, t, 1.0, 0.0)
+    >>> r = logarithmic_decrement(t, x)
+    >>> round(r.damping_ratio, 6), round(r.natural_frequency, 5)
+    (0.05, 6.28319)
+    """
+    t, x = _record(t, x)
+    if cycles is not None and (isinstance(cycles, bool) or not isinstance(cycles, (int, np.integer))
+                               or cycles < 1):
+        raise ValueError(f"cycles must be a whole number >= 1; got {cycles!r}")
+    hint = "; fit_free_decay fits the closed form and handles every regime"
+    pr = _prony(t, x)
+    if pr is None:
+        raise ValueError("no oscillation found in the record" + hint)
+    lam, offset, noise = pr
+    osc = lam[np.abs(lam.imag) > 0]
+    if osc.size == 0:
+        raise ValueError("the record does not oscillate (its dominant modes are real: "
+                         "critically damped or overdamped)" + hint)
+    period = 2 * np.pi / float(np.max(np.abs(osc.imag)))
+    if t[-1] - t[0] < period:
+        raise ValueError(f"the record is shorter than one cycle: it spans {t[-1] - t[0]:.4g} s, "
+                         f"the period is about {period:.4g} s" + hint)
+    # extremes of e^(-sigma t) cos(wd t + phi) are exactly Td / 2 apart: predict them from
+    # the period and the phase of the first cycle, then refine by fits over whole periods
+    Td = period
+    first, _ = _window_fit(t, x, t[0] + 0.5 * Td, 2 * np.pi / Td, 0.5 * Td)
+    t_ref = t[0] + 0.5 * Td + math.atan2(first[1], first[0]) * Td / (2 * np.pi)
+    while t_ref - 0.5 * Td >= t[0]:
+        t_ref -= 0.5 * Td
+    while t_ref - 0.5 * Td < t[0]:
+        t_ref += 0.5 * Td  # the first extreme with a whole period of data around it
+    sigma = 0.0  # decay rate, refined with the period: the window model becomes exact
+    for _ in range(4):
+        wd = 2 * np.pi / Td
+        amps, times, index, sig = [], [], [], []
+        n = 0
+        while t_ref + n * 0.5 * Td + 0.5 * Td <= t[-1]:
+            centre = t_ref + n * 0.5 * Td
+            coef, m = _window_fit(t, x, centre, wd, 0.5 * Td, sigma)
+            if m < 4:
+                raise ValueError(f"the record is sampled too coarsely: {m} samples per damped "
+                                 "period, at least 4 are needed" + hint)
+            r = math.hypot(coef[0], coef[1])
+            s_r = noise * math.sqrt(2.0 / m)
+            if r < 5.0 * s_r:
+                break  # the oscillation has sunk into the noise
+            if n == 0:
+                first_sign = math.copysign(1.0, coef[0])
+            sign = first_sign * (-1.0) ** n
+            # the fitted extreme lies where r cos(wd (tau - tau*)) peaks
+            tau_star = math.atan2(sign * coef[1], sign * coef[0]) / wd
+            amps.append(r)
+            times.append(centre + tau_star)
+            index.append(n)
+            sig.append(s_r)
+            n += 1
+        if len(amps) < 3:
+            raise ValueError(f"only {len(amps)} half cycle(s) stand above the noise, too few for "
+                             "a decrement (at least 3 are needed)" + hint)
+        slope, t_ref = np.polyfit(index, times, 1)
+        Td = 2.0 * float(slope)
+        wts = (np.asarray(amps) / np.asarray(sig)) ** 2
+        sigma = max(-float(np.polyfit(times, np.log(amps), 1, w=np.sqrt(wts))[0]), 0.0)
+    amp, times, index, sig = map(np.asarray, (amps, times, index, sig))
+    wd = 2 * np.pi / Td
+    values = amp * first_sign * (-1.0) ** index
+    c = offset
+    if cycles is not None:
+        later = np.flatnonzero(index == index[0] + 2 * cycles)
+        if later.size == 0:
+            raise ValueError(f"cycles = {cycles} needs the extreme {cycles} cycles after the "
+                             f"first; the record has {int(index[-1] - index[0]) // 2} cycles "
+                             "above the noise")
+        delta = math.log(amp[0] / amp[later[0]]) / cycles  # Eq. 2.29
+        delta_std = math.nan
+        method = f"peaks {cycles} cycles apart (Eq. 2.29)"
+    else:
+        # weighted least squares of ln(amplitude) against time: var(ln r) = (s_r / r)^2
+        wts = (amp / sig) ** 2
+        A = np.column_stack([times, np.ones_like(times)])
+        y = np.log(amp)
+        WA = A * wts[:, None]
+        cov = np.linalg.inv(A.T @ WA)
+        coef = cov @ (WA.T @ y)
+        delta = -coef[0] * Td  # zeta wn Td, Eq. 2.26
+        chi2 = float(np.sum(wts * (y - A @ coef) ** 2)) / max(times.size - 2, 1)
+        delta_std = math.sqrt(cov[0, 0] * max(chi2, 1.0)) * Td
+        method = f"weighted least squares over {times.size} half-cycle amplitudes"
+    if delta <= 0:
+        raise ValueError(f"the extremes do not decay (decrement {delta:.3g}): not a free decay "
+                         "of a damped system" + hint)
+    zeta = damping_ratio_from_decrement(delta)
+    dz = float(4 * np.pi**2 / (4 * np.pi**2 + delta**2) ** 1.5 * delta_std)
+    wd = 2 * np.pi / Td
+    return DecrementResult(
+        decrement=float(delta), decrement_std=float(delta_std), damping_ratio=float(zeta),
+        damping_ratio_std=dz, damped_frequency=wd,
+        natural_frequency=wd / math.sqrt((1 - zeta) * (1 + zeta)), offset=float(c),
+        peaks_used=int(times.size if cycles is None else 2), method=method,
+        peak_times=times, peak_values=values)
+
+
+def fit_free_decay(t, x) -> FreeDecayFit:
+    r"""Nonlinear least-squares fit of the closed-form free response to a record.
+
+    Parameters
+    ----------
+    t : array_like
+        Times, 1-D, strictly increasing [s]
+    x : array_like
+        The record [unit of x]
+
+    Returns
+    -------
+    FreeDecayFit
+        ωn, ζ (any regime), the state at the first sample (x0, v0), the offset, and the
+        residual statistics; ``model(t - t[0])`` evaluates the fit.
+
+    Notes
+    -----
+    The model :math:`x(t) = c + [e^{\mathbf A(t-t_0)}]_{1,:}[x_0, v_0]^T`
+    (:func:`mechlti.sdof.free_response`) is linear in :math:`x_0, v_0, c`; these are
+    eliminated by linear least squares inside the residual (variable projection), so the
+    nonlinear search is over :math:`\ln\omega_n` and ζ only, from starting values given by
+    Prony's method (and :func:`logarithmic_decrement` when it applies). Uncertainties come
+    from the Jacobian at the optimum. Works across ζ = 1 since the closed forms are smooth
+    there.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from mechlti import sdof
+    >>> t = np.linspace(0, 5, 500)
+    >>> fit = fit_free_decay(t, sdof.free_response(3.0, 1.7, t, 0.2, 1.0))
+    >>> round(fit.natural_frequency, 8), round(fit.damping_ratio, 8), fit.regime
+    (3.0, 1.7, 'overdamped')
+    """
+    from . import sdof
+
+    t, x = _record(t, x)
+    tt = t - t[0]
+
+    def design(theta):
+        wn, zeta = math.exp(theta[0]), abs(theta[1])
+        return np.column_stack([sdof.free_response(wn, zeta, tt, 1.0, 0.0),
+                                sdof.free_response(wn, zeta, tt, 0.0, 1.0), np.ones_like(tt)])
+
+    def residual(theta):
+        M = design(theta)
+        coef, *_ = np.linalg.lstsq(M, x, rcond=None)
+        return M @ coef - x
+
+    starts = []
+    pr = _prony(t, x)
+    if pr is not None:
+        lam = pr[0]
+        if np.all(np.isfinite(lam)):
+            wn0 = float(np.sqrt(np.abs(lam[0] * lam[1])))
+            if wn0 > 0:
+                starts.append((wn0, float(-np.real(lam[0] + lam[1]) / (2 * wn0))))
+    try:
+        d = logarithmic_decrement(t, x)
+        starts.append((d.natural_frequency, d.damping_ratio))
+    except ValueError:
+        pass
+    span = tt[-1]
+    grid = [(2 * np.pi / span * k, z) for k in (1.0, 4.0, 16.0) for z in (0.1, 1.0, 3.0)]
+    ss_tot = float(np.sum((x - x.mean()) ** 2))
+    best = None
+    for group in (starts, grid):  # the grid only when the informed starts fit badly
+        for wn0, z0 in group:
+            if not (np.isfinite(wn0) and wn0 > 0 and np.isfinite(z0)):
+                continue
+            sol = optimize.least_squares(residual, [math.log(wn0), max(z0, 1e-4)], method="lm",
+                                         xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=500)
+            if best is None or sol.cost < best.cost:
+                best = sol
+        if best is not None and 2 * best.cost < 0.1 * ss_tot:
+            break
+    theta = best.x
+    wn, zeta = math.exp(theta[0]), abs(float(theta[1]))
+    M = design(theta)
+    coef, *_ = np.linalg.lstsq(M, x, rcond=None)
+    r = M @ coef - x
+    dof = max(x.size - 5, 1)
+    s2 = float(r @ r) / dof
+    J = best.jac
+    try:
+        cov = s2 * np.linalg.inv(J.T @ J)
+        wn_std = wn * math.sqrt(max(cov[0, 0], 0.0))
+        z_std = math.sqrt(max(cov[1, 1], 0.0))
+    except np.linalg.LinAlgError:
+        wn_std = z_std = math.nan
+    regime = ("undamped" if zeta == 0 else "underdamped" if zeta < 1 - 1e-9
+              else "critically damped" if zeta <= 1 + 1e-9 else "overdamped")
+    return FreeDecayFit(natural_frequency=wn, natural_frequency_std=wn_std, damping_ratio=zeta,
+                        damping_ratio_std=z_std, x0=float(coef[0]), v0=float(coef[1]),
+                        offset=float(coef[2]), regime=regime,
+                        residual_rms=float(math.sqrt(np.mean(r * r))),
+                        r_squared=1 - float(r @ r) / ss_tot if ss_tot > 0 else math.nan,
+                        samples=int(x.size))
+
+
+# ----------------------------------------------------------------------------------------
+# frequency-response functions
+# ----------------------------------------------------------------------------------------
+
+_KIND_POWER = {"receptance": 0, "mobility": 1, "accelerance": 2}
+
+
+def _kind(kind) -> int:
+    if kind not in get_args(FRFKind):
+        raise ValueError(f"kind must be one of {get_args(FRFKind)}; got {kind!r}")
+    return _KIND_POWER[kind]
+
+
+def _frf_shape(w, wn, zeta, power):
+    jw = 1j * w
+    return jw**power / (wn * wn - w * w + 2j * zeta * wn * w)
+
+
+def _frf_data(frequency, frf, hz, complex_required=False):
+    w = _v.real(frequency, "frequency")
+    H = np.asarray(frf)
+    if H.dtype.kind not in "biufc":
+        raise TypeError(f"frf must be an array of numbers; got {H.dtype}")
+    if H.dtype.kind == "c":
+        bad = ~np.isfinite(H)
+        if bad.any():
+            raise ValueError(f"frf must be finite; got {H[bad][0]!r} at index "
+                             f"{int(np.flatnonzero(bad)[0])}")
+    else:
+        H = _v.real(H, "frf")
+        if complex_required:
+            raise ValueError("frf must be complex (real and imaginary parts) for a fit; got "
+                             "real data (use half_power for magnitudes)")
+    if w.ndim != 1 or H.shape != w.shape:
+        raise ValueError(f"frequency and frf must be 1-D and of one length; got shapes "
+                         f"{w.shape} and {H.shape}")
+    if w.size < 5:
+        raise ValueError(f"the FRF is too short: got {w.size} points, need at least 5")
+    if np.any(np.diff(w) <= 0):
+        i = int(np.flatnonzero(np.diff(w) <= 0)[0])
+        raise ValueError(f"frequency must be strictly increasing; got frequency[{i}] = "
+                         f"{float(w[i])!r} and frequency[{i + 1}] = {float(w[i + 1])!r}")
+    if w[0] < 0:
+        raise ValueError(f"frequency must be >= 0; got {float(w[0])!r}")
+    return (2 * np.pi * w if hz else w), H
+
+
+def half_power(frequency, frf, *, kind: FRFKind = "receptance", hz: bool = False) -> HalfPowerResult:
+    r"""Natural frequency and damping ratio from the half-power points of an FRF magnitude.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequencies, increasing; in Hz with ``hz=True`` [rad/s]
+    frf : array_like
+        FRF values, complex or magnitudes [unit of the FRF]
+    kind : {"receptance", "mobility", "accelerance"}, optional
+        Displacement, velocity or acceleration over force.
+    hz : bool, optional
+        The frequencies are in Hz; results are still in rad/s.
+
+    Returns
+    -------
+    HalfPowerResult
+
+    Notes
+    -----
+    :math:`\omega^{2q}/|H|^2` is exactly a quadratic in :math:`\omega^2` (q = 0 for a
+    receptance, 1 for a mobility; an accelerance is a receptance in :math:`1/\omega`), so
+    the peak and the half-power frequencies :math:`\omega_{1,2}`, where
+    :math:`|H| = |H|_{max}/\sqrt2`, are found on quadratics through the three samples
+    around each: exact between samples for noise-free single-dof data. Then, for each kind:
+
+    * receptance: :math:`\omega_{1,2}^2 = \omega_n^2(1 - 2\zeta^2 \mp 2\zeta\sqrt{1-\zeta^2})`,
+      so with :math:`q = (\omega_2^2-\omega_1^2)/(\omega_2^2+\omega_1^2)`,
+      :math:`\zeta = \sqrt{(1 - 1/\sqrt{1+q^2})/2}` and
+      :math:`\omega_n^2 = (\omega_1^2+\omega_2^2)/(2(1-2\zeta^2))`;
+    * mobility: :math:`\omega_{1,2} = \omega_n(\sqrt{1+\zeta^2}\mp\zeta)`, so
+      :math:`\omega_n = \sqrt{\omega_1\omega_2}`, :math:`\zeta = (\omega_2-\omega_1)/(2\omega_n)`;
+    * accelerance: the receptance relations in :math:`1/\omega`.
+
+    ``damping_ratio_approximate`` is the textbook :math:`(\omega_2-\omega_1)/(2\omega_{peak})`;
+    for a receptance it overestimates ζ by a relative :math:`\approx\zeta^2` (1 % at ζ = 0.1).
+    A lower half-power point exists only for :math:`\zeta < 0.38` (receptance); beyond, use
+    :func:`fit_frf`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> w = np.linspace(1, 20, 4000)
+    >>> H = 1 / (100 - w**2 + 2j * 0.05 * 10 * w)
+    >>> r = half_power(w, H)
+    >>> round(r.natural_frequency, 5), round(r.damping_ratio, 5)
+    (10.0, 0.05)
+    """
+    power = _kind(kind)
+    w, H = _frf_data(frequency, frf, hz)
+    mag = np.abs(H)
+    if power == 2:  # accelerance: receptance in 1/w
+        w = 1.0 / w[::-1]
+        mag = mag[::-1]
+        if not np.all(np.isfinite(w)):
+            raise ValueError("accelerance data must not include frequency 0")
+    inv = 1.0 / (mag * mag)
+    u = w * w
+    # g(u) = u^q / |H|^2 is exactly quadratic in u = w^2 (q = 0 receptance, 1 mobility;
+    # the accelerance was turned into a receptance in 1/w): local quadratics through three
+    # samples give the peak and the crossings without interpolation error
+    q = 1 if power == 1 else 0
+    g = inv * u**q
+    i = int(np.argmax(mag))
+    if i == 0 or i == mag.size - 1:
+        raise ValueError("the FRF peak lies at the edge of the data: the resonance must be "
+                         "inside the frequency range")
+    ga, gb, gc = np.polyfit(u[i - 1:i + 2], g[i - 1:i + 2], 2)
+    if q == 0 and ga > 0 and u[i - 1] <= -gb / (2 * ga) <= u[i + 1]:
+        u_peak = -gb / (2 * ga)
+        inv_peak = gc - gb * gb / (4 * ga)
+    elif q == 1 and ga > 0 and gc > 0 and u[i - 1] <= math.sqrt(gc / ga) <= u[i + 1]:
+        u_peak = math.sqrt(gc / ga)  # minimum of g / u = a u + b + c / u
+        inv_peak = 2 * math.sqrt(ga * gc) + gb
+    else:
+        u_peak, inv_peak = u[i], inv[i]
+    level = 2.0 * inv_peak  # |H|^2 halved
+
+    def crossing(indices):
+        for j in indices:
+            k = j + 1 if indices.step > 0 else j - 1
+            if inv[k] >= level >= inv[j]:
+                sel = sorted({j, k, k + 1 if indices.step > 0 else k - 1} & set(range(u.size)))
+                if len(sel) == 3:
+                    c2, c1, c0 = np.polyfit(u[sel], g[sel], 2)
+                    # g(u) = level u^q on [u_j, u_k]
+                    roots = np.roots([c2, c1 - (level if q else 0.0), c0 - (0.0 if q else level)])
+                    lo_u, hi_u = min(u[j], u[k]), max(u[j], u[k])
+                    good = [r.real for r in roots if abs(r.imag) < 1e-12 * abs(r)
+                            and lo_u <= r.real <= hi_u]
+                    if good:
+                        return good[0]
+                return u[j] + (level - inv[j]) * (u[k] - u[j]) / (inv[k] - inv[j])
+        return None
+
+    lo = crossing(range(i, 0, -1))
+    hi = crossing(range(i, mag.size - 1, 1))
+    if lo is None or hi is None:
+        side = "lower" if lo is None else "upper"
+        raise ValueError(f"the {side} half-power point is not in the data (the damping is too "
+                         "high for the half-power method, or the range too narrow); fit_frf "
+                         "fits the whole FRF")
+    w1, w2, wp = math.sqrt(lo), math.sqrt(hi), math.sqrt(u_peak)
+    if power == 1:
+        wn = math.sqrt(w1 * w2)
+        zeta = (w2 - w1) / (2 * wn)
+        approx = (w2 - w1) / (2 * wp)
+    else:
+        q = (hi - lo) / (hi + lo)
+        zeta = math.sqrt(0.5 * (1 - 1 / math.sqrt(1 + q * q)))
+        wn = math.sqrt((lo + hi) / (2 * (1 - 2 * zeta * zeta)))
+        approx = (w2 - w1) / (2 * wp)
+        if power == 2:  # back from 1/w
+            wn, wp, w1, w2 = 1 / wn, 1 / wp, 1 / w2, 1 / w1
+            approx = (w2 - w1) / (2 * wp)
+    return HalfPowerResult(natural_frequency=wn, damping_ratio=zeta,
+                           damping_ratio_approximate=approx, peak_frequency=wp,
+                           peak_magnitude=float(1 / math.sqrt(inv_peak)), lower_frequency=w1,
+                           upper_frequency=w2, kind=kind)
+
+
+def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool = False) -> FRFFit:
+    r"""Least-squares fit of a single-dof FRF to complex data.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequencies, increasing; in Hz with ``hz=True`` [rad/s]
+    frf : array_like
+        Complex FRF values [unit of the FRF]
+    kind : {"receptance", "mobility", "accelerance"}, optional
+        Model :math:`A(j\omega)^p/(\omega_n^2 - \omega^2 + 2j\zeta\omega_n\omega)`, p = 0, 1, 2.
+    band : tuple of float, optional
+        (low, high): fit only inside this frequency band, in the units of ``frequency``.
+    hz : bool, optional
+        Frequencies (and band) in Hz; results in rad/s.
+
+    Returns
+    -------
+    FRFFit
+        ωn, ζ, the complex modal constant A (1/m for a single mass), the relative residual
+        :math:`\|H - \hat H\|/\|H\|` and :math:`R^2`.
+
+    Notes
+    -----
+    The model is linear in A, which is eliminated inside the residual (variable
+    projection); the search is over :math:`\ln\omega_n` and ζ, from the half-power estimate
+    when it exists, otherwise from the magnitude peak.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> w = np.linspace(1, 30, 300)
+    >>> H = 0.5j * w / (100 - w**2 + 2j * 0.6 * 10 * w)   # heavily damped mobility
+    >>> fit = fit_frf(w, H, kind="mobility")
+    >>> round(fit.natural_frequency, 8), round(fit.damping_ratio, 8), round(fit.modal_constant.real, 8)
+    (10.0, 0.6, 0.5)
+    """
+    power = _kind(kind)
+    w, H = _frf_data(frequency, frf, hz, complex_required=True)
+    if band is not None:
+        lo, hi = (float(b) * (2 * np.pi if hz else 1.0) for b in band)
+        if not lo < hi:
+            raise ValueError(f"band must be (low, high) with low < high; got {band!r}")
+        keep = (w >= lo) & (w <= hi)
+        if keep.sum() < 5:
+            raise ValueError(f"band {band!r} holds {int(keep.sum())} points; at least 5 needed")
+        w, H = w[keep], H[keep]
+
+    def residual(theta):
+        shape = _frf_shape(w, math.exp(theta[0]), abs(theta[1]), power)
+        A = np.vdot(shape, H) / np.vdot(shape, shape)
+        r = A * shape - H
+        return np.concatenate([r.real, r.imag])
+
+    starts = []
+    try:
+        hp = half_power(w, H, kind=kind)
+        starts.append((hp.natural_frequency, hp.damping_ratio))
+    except ValueError:
+        pass
+    peak = float(w[np.argmax(np.abs(H) / np.maximum(w, 1e-300) ** power)])
+    starts += [(max(peak, w[0] if w[0] > 0 else w[1]), z) for z in (0.05, 0.3, 1.0)]
+    best = None
+    for wn0, z0 in starts:
+        sol = optimize.least_squares(residual, [math.log(wn0), z0], method="lm", xtol=1e-15,
+                                     ftol=1e-15, gtol=1e-15, max_nfev=2000)
+        if best is None or sol.cost < best.cost:
+            best = sol
+    wn, zeta = math.exp(best.x[0]), abs(float(best.x[1]))
+    shape = _frf_shape(w, wn, zeta, power)
+    A = complex(np.vdot(shape, H) / np.vdot(shape, shape))
+    r = A * shape - H
+    rel = float(np.linalg.norm(r) / np.linalg.norm(H))
+    ss_tot = float(np.sum(np.abs(H - H.mean()) ** 2))
+    return FRFFit(natural_frequency=wn, damping_ratio=zeta, modal_constant=A, kind=kind,
+                  relative_residual=rel, r_squared=1 - float(np.sum(np.abs(r) ** 2)) / ss_tot,
+                  samples=int(w.size))
+
+
+# ----------------------------------------------------------------------------------------
+# energy
+# ----------------------------------------------------------------------------------------
+
+
+def equivalent_viscous_damping(energy_per_cycle, amplitude, frequency):
+    r"""Viscous damping coefficient from measured energy per cycle, :math:`c = E/(\pi\omega A^2)`.
+
+    Parameters
+    ----------
+    energy_per_cycle : array_like
+        Energy dissipated per cycle of harmonic motion, >= 0 [J]
+    amplitude : array_like
+        Displacement amplitude, > 0 [m]
+    frequency : array_like
+        Angular frequency, > 0 [rad/s]
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Equivalent damping coefficient [N·s/m]
+
+    Notes
+    -----
+    Eq. 2.155 (Eq. 1.40b) solved for c; :func:`mechlti.harmonic.damping_from_energy` with the
+    arguments in this order.
+
+    Examples
+    --------
+    >>> round(equivalent_viscous_damping(0.1884955592, 0.1, 3.0), 9)
+    2.0
+    """
+    from .harmonic import damping_from_energy
+
+    return damping_from_energy(energy_per_cycle, frequency, amplitude)
+
+
+def hysteretic_coefficient(energy_per_cycle, amplitude):
+    r"""Hysteretic damping coefficient :math:`\alpha = E/A^2` from measured energy per cycle.
+
+    Parameters
+    ----------
+    energy_per_cycle : array_like
+        Energy dissipated per cycle, >= 0 [J]
+    amplitude : array_like
+        Deformation amplitude, > 0 [m]
+
+    Returns
+    -------
+    float or numpy.ndarray
+        α in :math:`E_c = \alpha A^2` [N/m]; the equivalent dashpot at frequency ω is
+        :math:`\alpha/(\pi\omega)` (:func:`mechlti.harmonic.hysteretic_equivalent_damping`).
+
+    References
+    ----------
+    Angeles (2011), Section 1.7, Eqs. 1.40a, 1.41.
+
+    Examples
+    --------
+    >>> hysteretic_coefficient(0.5, 0.1)
+    50.0
+    """
+    e = _v.nonnegative(energy_per_cycle, "energy_per_cycle")
+    a = _v.positive(amplitude, "amplitude")
+    e, a = _v.broadcast(energy_per_cycle=e, amplitude=a)
+    return _v.finish(e / (a * a), e, a)

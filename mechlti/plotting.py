@@ -20,6 +20,8 @@ __all__ = [
     "plot_unit_family",
     "plot_magnification_family",
     "plot_design",
+    "plot_decay_fit",
+    "plot_frf_fit",
 ]
 
 
@@ -306,3 +308,76 @@ def plot_design(design, *, axes=None):
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
     return {"magnitude": m_line, "phase": p_line, "marks": marks}
+
+
+def plot_decay_fit(t, x, fit, *, ax=None):
+    """A free-decay record with the fitted closed-form response over it.
+
+    Parameters
+    ----------
+    t : array_like
+        Times of the record [s]
+    x : array_like
+        The record [unit of x]
+    fit : FreeDecayFit
+        Result of :func:`mechlti.identify.fit_free_decay`.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure by default.
+
+    Returns
+    -------
+    dict
+        ``{"record": Line2D, "fit": Line2D}``.
+    """
+    t = np.asarray(t, dtype=float)
+    if ax is None:
+        (ax,) = new_axes(1)
+    (rec,) = ax.plot(t, x, ".", ms=2, label="record")
+    (model,) = ax.plot(t, fit.model(t - t[0]), label=(
+        f"fit: ωn = {fit.natural_frequency:.5g} rad/s, ζ = {fit.damping_ratio:.4g}"))
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("x")
+    ax.set_title("Free decay and its fitted closed form")
+    ax.legend(fontsize="small")
+    ax.grid(True, alpha=0.3)
+    return {"record": rec, "fit": model}
+
+
+def plot_frf_fit(frequency, frf, fit, *, axes=None):
+    """An FRF (magnitude and phase) with a fitted single-dof model over it.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Angular frequencies [rad/s]
+    frf : array_like
+        Complex FRF values [unit of the FRF]
+    fit : FRFFit
+        Result of :func:`mechlti.identify.fit_frf`.
+    axes : sequence of two matplotlib.axes.Axes, optional
+        Magnitude and phase axes; new ones by default.
+
+    Returns
+    -------
+    dict
+        ``{"data": [Line2D, Line2D], "fit": [Line2D, Line2D]}``.
+    """
+    w = np.asarray(frequency, dtype=float)
+    H = np.asarray(frf)
+    if axes is None:
+        axes = new_axes(2, figsize=(6.4, 6.4))
+    ax_m, ax_p = axes
+    model = fit.model(w)
+    data = [ax_m.plot(w, np.abs(H), ".", ms=3, label="data")[0],
+            ax_p.plot(w, np.degrees(np.angle(H)), ".", ms=3)[0]]
+    fitted = [ax_m.plot(w, np.abs(model), label=(
+        f"fit: ωn = {fit.natural_frequency:.5g} rad/s, ζ = {fit.damping_ratio:.4g}"))[0],
+        ax_p.plot(w, np.degrees(np.angle(model)))[0]]
+    ax_m.set_yscale("log")
+    ax_m.set_ylabel(f"|{fit.kind}|")
+    ax_m.legend(fontsize="small")
+    ax_p.set_ylabel("phase [deg]")
+    ax_p.set_xlabel("ω [rad/s]")
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+    return {"data": data, "fit": fitted}

@@ -54,3 +54,215 @@ def test_bad_input():
         identify.damping_ratio_from_decrement(-0.1)
     with pytest.raises(ValueError, match=r"damping_ratio must be finite and >= 0; got nan"):
         identify.decrement_from_damping_ratio(np.nan)
+
+
+# ---------------------------------------------------------------------------------------
+# free-decay records
+# ---------------------------------------------------------------------------------------
+
+from mechlti import sdof  # noqa: E402
+
+RNG = np.random.default_rng(2024)
+
+
+def decay_record(zeta, snr_db, *, wn=2 * np.pi, offset=0.2, samples_per_period=40, phase=0.3,
+                 rng=RNG):
+    """A free decay from x = 1 at rest, starting `phase` of a period into the motion
+    (mid-cycle), with a static offset and white noise at the given SNR over the record,
+    sampled at `samples_per_period` per undamped period, until the envelope is down to 1 %
+    (at least two periods, at most 400)."""
+    dt = 2 * np.pi / (samples_per_period * wn)
+    slow = zeta if zeta < 1 else 1 / (zeta + np.sqrt(zeta**2 - 1))
+    duration = np.clip(np.log(100) / (slow * wn), 2 * 2 * np.pi / wn, 400 * 2 * np.pi / wn)
+    t = np.arange(0, duration, dt)
+    x = sdof.free_response(wn, zeta, t + phase * 2 * np.pi / wn, 1.0, 0.0)
+    noise = np.sqrt(np.mean(x**2)) * 10 ** (-snr_db / 20) if np.isfinite(snr_db) else 0.0
+    return t, x + offset + noise * rng.standard_normal(t.size)
+
+
+@pytest.mark.parametrize("zeta, snr, tol", [(z, 40, 0.02) for z in (0.001, 0.01, 0.05, 0.1, 0.2)]
+                         + [(z, 20, 0.10) for z in (0.001, 0.01, 0.05, 0.1)])
+def test_logarithmic_decrement_round_trip(zeta, snr, tol):
+    # the issue's criteria: zeta within 2 % (40 dB) and 10 % (20 dB), wn within 0.5 %.
+    # At 20 dB a decay with zeta = 0.2 keeps only 4 half cycles above the noise, too few
+    # for wn to 0.5 %: fit_free_decay is the method there (tested below)
+    for _ in range(2):
+        t, x = decay_record(zeta, snr)
+        r = identify.logarithmic_decrement(t, x)
+        assert r.damping_ratio == pytest.approx(zeta, rel=tol)
+        assert r.natural_frequency == pytest.approx(2 * np.pi, rel=0.005)
+        assert r.offset == pytest.approx(0.2, abs=0.05)
+        assert r.damping_ratio_std > 0
+
+
+def test_logarithmic_decrement_noise_free():
+    # the window model e^(-sigma tau)(a cos + b sin) + c is then exact; period and decay
+    # rate are refined by four fixed-point passes, which leaves about 1e-5. (At zeta = 0.5
+    # a record down to 1 % holds two cycles: too few whole windows, a clear error instead)
+    for zeta in (0.001, 0.05, 0.3):
+        t, x = decay_record(zeta, np.inf)
+        r = identify.logarithmic_decrement(t, x)
+        assert r.damping_ratio == pytest.approx(zeta, rel=1e-4)
+        assert r.natural_frequency == pytest.approx(2 * np.pi, rel=1e-5)
+
+
+def test_logarithmic_decrement_coarse_sampling_and_cycles():
+    t, x = decay_record(0.02, 40, samples_per_period=8)
+    r = identify.logarithmic_decrement(t, x)
+    assert r.damping_ratio == pytest.approx(0.02, rel=0.02)
+    # Eq. 2.29 with peaks N cycles apart, as the book does
+    t, x = decay_record(0.05, np.inf)
+    r = identify.logarithmic_decrement(t, x, cycles=3)
+    assert r.damping_ratio == pytest.approx(0.05, rel=1e-6) and "Eq. 2.29" in r.method
+    assert "decrement" in str(r) and r.to_dict()["peaks_used"] == 2
+
+
+def test_landing_gear_record():
+    # Ex. 2.3.2: a decay at 1 Hz whose second peak is 5 % of the first -> zeta 0.4304
+    from mechlti.tour import landing_gear_study
+
+    s = landing_gear_study().system
+    t = np.linspace(0, 3, 3001)
+    x = s.free_response(t, -0.20246, 10.0)
+    r = identify.logarithmic_decrement(t, x, cycles=1)
+    assert r.damping_ratio == pytest.approx(0.4304, abs=5e-5)
+    assert r.damped_frequency == pytest.approx(2 * np.pi, rel=1e-6)
+
+
+@pytest.mark.parametrize("zeta", [0.001, 0.01, 0.1, 0.3, 0.6])
+def test_fit_free_decay_round_trip_40db(zeta):
+    for _ in range(2):
+        t, x = decay_record(zeta, 40)
+        f = identify.fit_free_decay(t, x)
+        assert f.damping_ratio == pytest.approx(zeta, rel=0.02)
+        assert f.natural_frequency == pytest.approx(2 * np.pi, rel=0.005)
+        assert f.offset == pytest.approx(0.2, abs=0.01)
+
+
+@pytest.mark.parametrize("zeta", [0.001, 0.01, 0.1, 0.3, 0.6, 0.9])
+def test_fit_free_decay_round_trip_20db(zeta):
+    # zeta within 10 %; wn within 0.5 % up to zeta = 0.1. A heavily damped record is short
+    # (a single hump at 0.9): at 20 dB its wn is known only to about 1 % at 0.3 and to
+    # several percent at 0.6 to 0.9 (measured spread; a limit of the data, not of the
+    # fit), hence the looser bounds there
+    wn_tol = {0.001: 0.005, 0.01: 0.005, 0.1: 0.005, 0.3: 0.015, 0.6: 0.05, 0.9: 0.15}[zeta]
+    for _ in range(2):
+        t, x = decay_record(zeta, 20, samples_per_period=40 if zeta <= 0.3 else 400)
+        f = identify.fit_free_decay(t, x)
+        assert f.damping_ratio == pytest.approx(zeta, rel=0.10)
+        assert f.natural_frequency == pytest.approx(2 * np.pi, rel=wn_tol)
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.4, 1.0, 1.0 + 1e-9, 1.7, 6.0])
+def test_fit_free_decay_every_regime(zeta):
+    # noise-free (and 60 dB) records from an initial state that excites both modes
+    t = np.linspace(0, 4, 800)
+    x = 0.05 + sdof.free_response(3.0, zeta, t, 0.5, -4.0)
+    f = identify.fit_free_decay(t, x)
+    assert f.damping_ratio == pytest.approx(zeta, rel=1e-6, abs=1e-9)
+    assert f.natural_frequency == pytest.approx(3.0, rel=1e-6)
+    assert (f.x0, f.v0, f.offset) == pytest.approx((0.5, -4.0, 0.05), rel=1e-6, abs=1e-9)
+    assert f.r_squared == pytest.approx(1.0)
+    np.testing.assert_allclose(f.model(t), x, atol=1e-8)
+    if zeta > 1:
+        noisy = x + 1e-3 * np.std(x) * RNG.standard_normal(t.size)
+        g = identify.fit_free_decay(t, noisy)
+        assert g.damping_ratio == pytest.approx(zeta, rel=0.02)
+        if zeta > 1.5:
+            assert g.regime == "overdamped"
+
+
+def test_decay_errors_name_the_problem():
+    t = np.linspace(0, 1, 200)
+    with pytest.raises(ValueError, match=r"does not oscillate .* fit_free_decay"):
+        identify.logarithmic_decrement(t, sdof.free_response(10.0, 3.0, t, 1.0, 0.0))
+    with pytest.raises(ValueError, match=r"shorter than one cycle"):
+        identify.logarithmic_decrement(t, np.cos(2 * np.pi * 0.3 * t) * np.exp(-0.1 * t))
+    with pytest.raises(ValueError, match=r"t must be strictly increasing; got t\[2\] = 0.2 and "
+                                         r"t\[3\] = 0.1"):
+        identify.logarithmic_decrement([0, 0.1, 0.2, 0.1, 0.4, 0.5, 0.6, 0.7], np.ones(8))
+    with pytest.raises(ValueError, match=r"x must be finite; got nan at index 3"):
+        identify.fit_free_decay(t, np.where(np.arange(200) == 3, np.nan, 1.0))
+    with pytest.raises(ValueError, match=r"the record is too short: got 5 samples"):
+        identify.fit_free_decay(np.arange(5.0), np.ones(5))
+    with pytest.raises(ValueError, match=r"cycles must be a whole number >= 1; got 0"):
+        identify.logarithmic_decrement(t, np.cos(40 * t), cycles=0)
+
+
+# ---------------------------------------------------------------------------------------
+# FRFs
+# ---------------------------------------------------------------------------------------
+
+
+def frf(w, wn, zeta, power, A=0.5):
+    return A * (1j * w) ** power / (wn**2 - w**2 + 2j * zeta * wn * w)
+
+
+@pytest.mark.parametrize("kind, power", [("receptance", 0), ("mobility", 1), ("accelerance", 2)])
+@pytest.mark.parametrize("zeta", [0.005, 0.05, 0.2])
+def test_half_power_exact_relations(kind, power, zeta):
+    w = np.linspace(2, 30, 20001)
+    r = identify.half_power(w, frf(w, 10.0, zeta, power), kind=kind)
+    assert r.natural_frequency == pytest.approx(10.0, rel=1e-6)
+    assert r.damping_ratio == pytest.approx(zeta, rel=1e-4)
+    # the textbook (w2 - w1) / (2 w_peak) is biased by about zeta^2 for a receptance
+    if kind == "receptance" and zeta == 0.2:
+        assert r.damping_ratio_approximate / zeta - 1 > 0.02
+
+
+def test_half_power_coarse_grid_and_hz():
+    # a handful of points across the peak; the frequency in Hz
+    f = np.linspace(1.0, 2.2, 61)
+    H = frf(2 * np.pi * f, 2 * np.pi * 1.6, 0.02, 0)
+    r = identify.half_power(f, H, hz=True)
+    assert r.natural_frequency == pytest.approx(2 * np.pi * 1.6, rel=2e-4)
+    assert r.damping_ratio == pytest.approx(0.02, rel=0.02)
+
+
+@pytest.mark.parametrize("kind, power", [("receptance", 0), ("mobility", 1), ("accelerance", 2)])
+def test_fit_frf_with_noise(kind, power):
+    w = np.linspace(1, 40, 400)
+    for zeta in (0.01, 0.1, 0.6):
+        H = frf(w, 12.0, zeta, power)
+        noisy = H + 0.01 * np.abs(H).max() * (RNG.standard_normal(w.size)
+                                               + 1j * RNG.standard_normal(w.size))
+        fit = identify.fit_frf(w, noisy, kind=kind)
+        assert fit.natural_frequency == pytest.approx(12.0, rel=0.005)
+        assert fit.damping_ratio == pytest.approx(zeta, rel=0.03)
+        assert fit.modal_constant == pytest.approx(0.5, rel=0.03)
+        exact = identify.fit_frf(w, H, kind=kind)
+        assert exact.damping_ratio == pytest.approx(zeta, rel=1e-8)
+        assert exact.relative_residual < 1e-10
+    band = identify.fit_frf(w, frf(w, 12.0, 0.05, power), kind=kind, band=(8, 16))
+    assert band.samples == int(np.sum((w >= 8) & (w <= 16)))
+
+
+def test_frf_errors():
+    w = np.linspace(1, 30, 300)
+    with pytest.raises(ValueError, match=r"lower half-power point is not in the data .* fit_frf"):
+        identify.half_power(w, frf(w, 10.0, 0.5, 0))
+    with pytest.raises(ValueError, match=r"peak lies at the edge"):
+        identify.half_power(w, frf(w, 50.0, 0.01, 0))
+    with pytest.raises(ValueError, match=r"frf must be complex .*use half_power"):
+        identify.fit_frf(w, np.abs(frf(w, 10.0, 0.1, 0)))
+    with pytest.raises(ValueError, match=r"kind must be one of \('receptance', 'mobility', "
+                                         r"'accelerance'\); got 'inertance'"):
+        identify.fit_frf(w, frf(w, 10.0, 0.1, 0), kind="inertance")
+    with pytest.raises(ValueError, match=r"band must be \(low, high\) with low < high"):
+        identify.fit_frf(w, frf(w, 10.0, 0.1, 0), band=(20, 10))
+
+
+def test_energy_methods():
+    assert identify.equivalent_viscous_damping(np.pi * 2 * 3 * 0.01, 0.1, 3.0) == \
+        pytest.approx(2.0)
+    alpha = identify.hysteretic_coefficient(0.5, 0.1)
+    assert alpha == pytest.approx(50.0, rel=1e-15)
+    from mechlti import harmonic
+
+    assert harmonic.hysteretic_equivalent_damping(alpha, 2.0) == pytest.approx(50 / (2 * np.pi))
+
+
+def test_short_heavily_damped_record_says_use_the_fit():
+    t, x = decay_record(0.5, np.inf)
+    with pytest.raises(ValueError, match=r"too few for a decrement .*fit_free_decay"):
+        identify.logarithmic_decrement(t, x)

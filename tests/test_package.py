@@ -8,7 +8,18 @@ import sys
 import pytest
 
 import mechlti
-from mechlti import coulomb, discrete, harmonic, identify, instruments, periodic, plotting, sdof, systems
+from mechlti import (
+    coulomb,
+    discrete,
+    harmonic,
+    identify,
+    instruments,
+    periodic,
+    plotting,
+    records,
+    sdof,
+    systems,
+)
 
 
 def test_import_is_light_quiet_and_pure():
@@ -48,9 +59,9 @@ def test_plotting_leaves_global_state_alone():
 
 
 PUBLIC = [getattr(sdof, n) for n in sdof.__all__ if inspect.isfunction(getattr(sdof, n))]
-PUBLIC += [getattr(identify, n) for n in identify.__all__]
+PUBLIC += [getattr(identify, n) for n in identify.__all__ if inspect.isfunction(getattr(identify, n))]
 PUBLIC += [getattr(harmonic, n) for n in harmonic.__all__ if inspect.isfunction(getattr(harmonic, n))]
-for module in (instruments, discrete, periodic, coulomb):
+for module in (instruments, discrete, periodic, coulomb, records):
     PUBLIC += [getattr(module, n) for n in module.__all__ if inspect.isfunction(getattr(module, n))]
 PUBLIC += [getattr(plotting, n) for n in plotting.__all__]
 for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem, systems.MultiDofSystem,
@@ -63,7 +74,9 @@ for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem, systems.MultiDo
 NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system", "ax",
            "axes", "kind", "echo", "figure", "path", "nrows", "sharex", "f", "u", "force",
            "x0", "v0", "part", "db", "design", "coefficients", "dofs", "return_states",
-           "convention", "endpoint", "harmonics", "order", "samples_per_period"}
+           "convention", "endpoint", "harmonics", "order", "samples_per_period", "fit", "band",
+           "cycles", "hz", "columns", "what", "time", "signal", "record", "real", "imag",
+           "magnitude", "frf"}
 
 
 def _params(func):
