@@ -479,6 +479,17 @@ def _best_low_pass_zeta(eps: float, phase: float | None) -> float:
                            0.0, z_amp, xtol=1e-15, rtol=1e-15)
 
 
+def _low_pass_design(amplitude_error, phase_error, damping_ratio):
+    """Validated tolerances, the damping ratio (given, or the best) and r_max."""
+    eps = _fraction(amplitude_error, "amplitude_error")
+    phase = _phase_limit(phase_error)
+    if damping_ratio is None:
+        zeta = _best_low_pass_zeta(eps, phase)
+    else:
+        zeta = _v.scalar(damping_ratio, "damping_ratio", _v.nonnegative)
+    return eps, phase, zeta, _low_pass_limit(zeta, eps, phase)
+
+
 def design_accelerometer(max_frequency, amplitude_error, *, damping_ratio=None, mass=None,
                          phase_error=None) -> InstrumentDesign:
     r"""Accelerometer whose reading stays within the tolerances from 0 to ``max_frequency``.
@@ -517,13 +528,7 @@ def design_accelerometer(max_frequency, amplitude_error, *, damping_ratio=None, 
     (0.6556, 0.58343)
     """
     w_max = _v.scalar(max_frequency, "max_frequency", _v.positive)
-    eps = _fraction(amplitude_error, "amplitude_error")
-    phase = _phase_limit(phase_error)
-    if damping_ratio is None:
-        zeta = _best_low_pass_zeta(eps, phase)
-    else:
-        zeta = _v.scalar(damping_ratio, "damping_ratio", _v.nonnegative)
-    r_max = _low_pass_limit(zeta, eps, phase)
+    eps, phase, zeta, r_max = _low_pass_design(amplitude_error, phase_error, damping_ratio)
     inst = Accelerometer(w_max / r_max, zeta)
     return _make_design("accelerometer", inst, inst.usable_band(eps, phase), eps, phase, mass)
 
@@ -563,14 +568,8 @@ def design_seismograph(min_frequency, amplitude_error, *, damping_ratio=None, ma
     1.15221
     """
     w_min = _v.scalar(min_frequency, "min_frequency", _v.positive)
-    eps = _fraction(amplitude_error, "amplitude_error")
-    phase = _phase_limit(phase_error)
-    if damping_ratio is None:
-        zeta = _best_low_pass_zeta(eps, phase)
-    else:
-        zeta = _v.scalar(damping_ratio, "damping_ratio", _v.nonnegative)
-    r_min = 1.0 / _low_pass_limit(zeta, eps, phase)
-    inst = Seismograph(w_min / r_min, zeta)
+    eps, phase, zeta, r_max = _low_pass_design(amplitude_error, phase_error, damping_ratio)
+    inst = Seismograph(w_min * r_max, zeta)  # r_min = 1 / r_max
     return _make_design("seismograph", inst, inst.usable_band(eps, phase), eps, phase, mass)
 
 
