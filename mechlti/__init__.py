@@ -4,6 +4,8 @@ Modules
 -------
 sdof
     Closed-form time responses of first- and second-order systems (Angeles, Ch. 2).
+elements
+    Springs, dashpots, their arrays and friction forces (Sections 1.5, 1.7, 1.8).
 harmonic
     Harmonic response, magnification factors, transmissibility (Section 2.7).
 instruments
@@ -29,7 +31,7 @@ Importing mechlti imports numpy and scipy only: python-control and matplotlib lo
 when a function needs them, sympy never at import.
 """
 
-from . import coulomb, discrete, harmonic, identify, instruments, periodic, records, sdof
+from . import coulomb, discrete, elements, harmonic, identify, instruments, periodic, records, sdof
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __version__ = "0.1.0"
@@ -39,6 +41,7 @@ __all__ = [
     "FirstOrderSystem",
     "MultiDofSystem",
     "sdof",
+    "elements",
     "discrete",
     "harmonic",
     "instruments",

@@ -11,6 +11,7 @@ import mechlti
 from mechlti import (
     coulomb,
     discrete,
+    elements,
     harmonic,
     identify,
     instruments,
@@ -61,7 +62,7 @@ def test_plotting_leaves_global_state_alone():
 PUBLIC = [getattr(sdof, n) for n in sdof.__all__ if inspect.isfunction(getattr(sdof, n))]
 PUBLIC += [getattr(identify, n) for n in identify.__all__ if inspect.isfunction(getattr(identify, n))]
 PUBLIC += [getattr(harmonic, n) for n in harmonic.__all__ if inspect.isfunction(getattr(harmonic, n))]
-for module in (instruments, discrete, periodic, coulomb, records):
+for module in (instruments, discrete, periodic, coulomb, records, elements):
     PUBLIC += [getattr(module, n) for n in module.__all__ if inspect.isfunction(getattr(module, n))]
 PUBLIC += [getattr(plotting, n) for n in plotting.__all__]
 for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem, systems.MultiDofSystem,
@@ -76,7 +77,7 @@ NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system"
            "x0", "v0", "part", "db", "design", "coefficients", "dofs", "return_states",
            "convention", "endpoint", "harmonics", "order", "samples_per_period", "fit", "band",
            "cycles", "hz", "columns", "what", "time", "signal", "record", "real", "imag",
-           "magnitude", "frf"}
+           "magnitude", "frf", "elements"}
 
 
 def _params(func):
@@ -88,7 +89,7 @@ def _params(func):
 def test_every_parameter_documented_with_unit(func):
     doc = inspect.getdoc(func.__func__ if isinstance(func, classmethod) else func) or ""
     for name in _params(func):
-        m = re.search(rf"^{name} : .*\n((?:    .*\n?)+)", doc, flags=re.M)
+        m = re.search(rf"^\*{{0,2}}{name} : .*\n((?:    .*\n?)+)", doc, flags=re.M)
         assert m, f"{func.__qualname__}: parameter {name!r} is not documented"
         text = " ".join(m.group(1).split())
         if name not in NO_UNIT:
