@@ -62,12 +62,15 @@ def test_plotting_leaves_global_state_alone():
 PUBLIC = [getattr(sdof, n) for n in sdof.__all__ if inspect.isfunction(getattr(sdof, n))]
 PUBLIC += [getattr(identify, n) for n in identify.__all__ if inspect.isfunction(getattr(identify, n))]
 PUBLIC += [getattr(harmonic, n) for n in harmonic.__all__ if inspect.isfunction(getattr(harmonic, n))]
-for module in (instruments, discrete, periodic, coulomb, records, elements):
+from mechlti import lagrange  # noqa: E402  (imports sympy; the purity test runs apart)
+
+for module in (instruments, discrete, periodic, coulomb, records, elements, lagrange):
     PUBLIC += [getattr(module, n) for n in module.__all__ if inspect.isfunction(getattr(module, n))]
 PUBLIC += [getattr(plotting, n) for n in plotting.__all__]
 for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem, systems.MultiDofSystem,
             instruments.Accelerometer, instruments.Seismograph, instruments.VelocityMeter,
-            instruments._Instrument, periodic.FourierCoefficients):
+            instruments._Instrument, periodic.FourierCoefficients, lagrange.LagrangeModel,
+            lagrange.LinearModel):
     PUBLIC += [m for n, m in vars(cls).items() if not n.startswith("_")
                and (inspect.isfunction(m) or isinstance(m, classmethod))]
 
@@ -77,7 +80,8 @@ NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system"
            "x0", "v0", "part", "db", "design", "coefficients", "dofs", "return_states",
            "convention", "endpoint", "harmonics", "order", "samples_per_period", "fit", "band",
            "cycles", "hz", "columns", "what", "time", "signal", "record", "real", "imag",
-           "magnitude", "frf", "elements"}
+           "magnitude", "frf", "elements", "equilibrium", "parameters", "inputs", "search",
+           "samples"}
 
 
 def _params(func):

@@ -1,0 +1,119 @@
+"""mechlti.lagrange: equations of motion from energies, equilibria and linear models."""
+
+import numpy as np
+import pytest
+import sympy as sp
+from sympy.physics.mechanics import LagrangesMethod, dynamicsymbols
+
+from mechlti.lagrange import LagrangeModel, stability_class
+
+t = dynamicsymbols._t
+
+
+def pendulum():
+    th = dynamicsymbols("theta")
+    m, ell, g, c = sp.symbols("m l g c", positive=True)
+    model = LagrangeModel([th], m * ell**2 * th.diff(t) ** 2 / 2, -m * g * ell * sp.cos(th),
+                          c * th.diff(t) ** 2 / 2)
+    return model, th, (m, ell, g, c)
+
+
+def test_pendulum_equation_and_linear_models():
+    model, th, (m, ell, g, c) = pendulum()
+    eom = model.equations_of_motion()[0]
+    expected = m * ell**2 * th.diff(t, 2) + c * th.diff(t) + m * g * ell * sp.sin(th)
+    assert sp.simplify(eom - expected) == 0
+    par = {m: 2.0, ell: 0.5, g: 9.81, c: 0.3}
+    down = model.linearize({th: 0.0}, par)
+    assert down.mass[0, 0] == pytest.approx(0.5) and down.damping[0, 0] == pytest.approx(0.3)
+    assert down.stiffness[0, 0] == pytest.approx(2 * 9.81 * 0.5)
+    assert down.stability == "asymptotically stable"
+    s = down.to_second_order_system()
+    assert s.natural_frequency == pytest.approx(np.sqrt(9.81 / 0.5), rel=1e-14)
+    up = model.linearize({th: np.pi}, par)
+    assert up.stability == "unstable"
+    eq = model.equilibria(par, search=(-1.0, 4.0))
+    assert [round(e["q"], 12) for e in eq] == [0.0, round(np.pi, 12)]
+    assert [e["stability"] for e in eq] == ["asymptotically stable", "unstable"]
+
+
+def test_overhead_crane_example_1_9_1_and_1_10_1():
+    # slender rod (mass m, length ell) pinned to a cart with prescribed position u(t): the
+    # cart acceleration a tilts the equilibrium to tan(theta_E) = a/g; rod down is
+    # marginally stable (no damping) with wn = sqrt(3 sqrt(a^2 + g^2) / (2 ell)); catalog R5
+    th, u = dynamicsymbols("theta u")
+    m, ell, g = sp.symbols("m l g", positive=True)
+    T = m * u.diff(t) ** 2 / 2 - m * ell / 2 * u.diff(t) * th.diff(t) * sp.cos(th) \
+        + m * ell**2 * th.diff(t) ** 2 / 6
+    V = -m * g * ell / 2 * sp.cos(th)
+    crane = LagrangeModel([th], T, V)
+    for a, theta_deg, wn in [(0.0, 0.0, 3.836014), (3.0, 17.0042, 3.922716),
+                             (9.81, 45.0, 4.561815)]:
+        par = {m: 1.0, ell: 1.0, g: 9.81}
+        eq = crane.equilibria(par, inputs={u.diff(t, 2): a}, search=(-1.5, 4.5))
+        down = [e for e in eq if abs(e["q"]) < np.pi / 2]
+        assert len(eq) == 2 and len(down) == 1
+        assert np.degrees(down[0]["q"]) == pytest.approx(theta_deg, abs=5e-5)
+        assert down[0]["stability"] == "marginally stable"
+        up = [e for e in eq if abs(e["q"]) >= np.pi / 2]
+        assert up[0]["stability"] == "unstable"
+        lin = crane.linearize({th: down[0]["q"]}, par, inputs={u.diff(t, 2): a})
+        assert np.sqrt(lin.stiffness[0, 0] / lin.mass[0, 0]) == pytest.approx(wn, abs=5e-7)
+
+
+def test_double_pendulum_against_sympy_mechanics():
+    # cross-check: the linear model of a double pendulum with joint dampers against
+    # sympy.physics.mechanics.LagrangesMethod + linearize
+    q1, q2 = dynamicsymbols("q1 q2")
+    m1, m2, l1, l2, g, c1, c2, k = sp.symbols("m1 m2 l1 l2 g c1 c2 k", positive=True)
+    x1, y1 = l1 * sp.sin(q1), -l1 * sp.cos(q1)
+    x2, y2 = x1 + l2 * sp.sin(q2), y1 - l2 * sp.cos(q2)
+    T = m1 * (x1.diff(t) ** 2 + y1.diff(t) ** 2) / 2 + m2 * (x2.diff(t) ** 2 + y2.diff(t) ** 2) / 2
+    V = m1 * g * y1 + m2 * g * y2 + k * (q2 - q1) ** 2 / 2
+    D = c1 * q1.diff(t) ** 2 / 2 + c2 * (q2.diff(t) - q1.diff(t)) ** 2 / 2
+    model = LagrangeModel([q1, q2], T, V, D)
+    par = {m1: 1.5, m2: 0.7, l1: 1.1, l2: 0.6, g: 9.81, c1: 0.2, c2: 0.05, k: 3.0}
+    lin = model.linearize({q1: 0.0, q2: 0.0}, par)
+    # reference: sympy's own Lagrange machinery, dissipation as generalized forces
+    L = T - V
+    forces = [-sp.diff(D, q1.diff(t)), -sp.diff(D, q2.diff(t))]
+    lm = LagrangesMethod(L, [q1, q2])
+    lm.form_lagranges_equations()
+    Mref = np.array(lm.mass_matrix.subs(par).subs({q1: 0, q2: 0}), dtype=float)
+    eqs = lm.mass_matrix * sp.Matrix([q1.diff(t, 2), q2.diff(t, 2)]) - lm.forcing \
+        - sp.Matrix(forces)
+    state = [q1, q2, q1.diff(t), q2.diff(t)]
+    J = eqs.subs(par).jacobian(state)
+    at = {q1.diff(t): 0, q2.diff(t): 0}
+    Jn = np.array(J.subs(at).subs({q1: 0, q2: 0}), dtype=float)
+    np.testing.assert_allclose(lin.mass, Mref, rtol=1e-13)
+    np.testing.assert_allclose(lin.stiffness, Jn[:, :2], rtol=1e-13)
+    np.testing.assert_allclose(lin.damping, Jn[:, 2:], rtol=1e-13)
+    assert lin.stability == "asymptotically stable"
+    sysm = lin.to_multidof_system()
+    assert sysm.n_dof == 2 and np.all(sysm.natural_frequencies > 0)
+
+
+def test_stability_rule_erratum():
+    # ch1 catalog R14; the book's Eq. 1.54 calls (c > 0, k = 0) asymptotically stable
+    cases = [((1, 1), "asymptotically stable"), ((1, 0), "marginally stable"),
+             ((0, 1), "marginally stable"), ((0, 0), "unstable"), ((-1, 1), "unstable"),
+             ((1, -1), "unstable")]
+    for (c, k), expected in cases:
+        assert stability_class(c, k) == expected
+
+
+def test_bad_input():
+    model, th, (m, ell, g, c) = pendulum()
+    with pytest.raises(ValueError, match=r"parameters left unsubstituted: \['c', 'g', 'l', 'm'\]"):
+        model.linearize({th: 0.0})
+    with pytest.raises(ValueError, match=r"coordinates must be functions of time"):
+        LagrangeModel([sp.Symbol("x")], sp.Symbol("x") ** 2)
+    x = dynamicsymbols("x")
+    with pytest.raises(ValueError, match=r"kinetic must depend on the coordinates' rates"):
+        LagrangeModel([x], sp.Integer(3), x**2)
+    with pytest.raises(ValueError, match=r"mass matrix at the equilibrium is not positive "
+                                         r"definite"):
+        LagrangeModel([x], -x.diff(t) ** 2, x**2).linearize({x: 0.0})
+    with pytest.raises(ValueError, match=r"equilibrium must give every coordinate"):
+        model.linearize({}, {m: 1, ell: 1, g: 1, c: 1})
