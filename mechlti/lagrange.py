@@ -271,8 +271,55 @@ class LagrangeModel:
                         "stability": lin.stability})
         return out
 
-    def linearize(self, equilibrium, parameters=None, *, inputs=None) -> LinearModel:
-        r"""Linear model about an equilibrium, by differentiating the equations of motion.
+    def _energy_route_applies(self, inputs):
+        """True when the energies have no explicit time dependence (no inputs in them)."""
+        if inputs:
+            return False
+        syms = sp.symbols(f"_s0:{2 * self.n_dof}")
+        swap = dict(zip(self.qd, syms[self.n_dof:], strict=True))
+        coords = dict(zip(self.q, syms[:self.n_dof], strict=True))
+        for e in (self.T, self.V, self.D):
+            plain = e.subs(swap).subs(coords)
+            if self.t in plain.free_symbols or plain.atoms(sp.core.function.AppliedUndef):
+                return False
+        return True
+
+    def _linearize_energies(self, equilibrium, parameters):
+        """M, C, K as second derivatives of the energies at the equilibrium (fast path).
+
+        With T = T2 + T1 + T0 (quadratic, linear and free of the rates), at rest:
+        M = d2T/dqd2, C = d2(Delta)/dqd2 + G - dphi/dqd, K = d2(V - T0)/dq2 - dphi/dq, with the
+        gyroscopic G_ij = da_i/dq_j - da_j/dq_i of T1 = a(q).qd.
+        """
+        rest = {d: 0 for d in self.qd}
+        at = dict(equilibrium)
+        values = dict(parameters or {})
+
+        def num(expr):
+            return self._numeric(expr, values, None).subs(rest).subs(at)
+
+        n = self.n_dof
+        M = np.zeros((n, n))
+        C = np.zeros((n, n))
+        K = np.zeros((n, n))
+        dT = [sp.diff(self.T, v) for v in self.qd]
+        a = [d.subs(rest) for d in dT]  # coefficients of T1
+        T0 = self.T.subs(rest)
+        dV = [sp.diff(self.V - T0, q) for q in self.q]
+        dD = [sp.diff(self.D, v) for v in self.qd]
+        for i in range(n):
+            for j in range(n):
+                M[i, j] = float(num(sp.diff(dT[i], self.qd[j])))
+                C[i, j] = float(num(sp.diff(dD[i], self.qd[j])
+                                    + sp.diff(a[i], self.q[j]) - sp.diff(a[j], self.q[i])
+                                    - sp.diff(self.forces[i], self.qd[j])))
+                K[i, j] = float(num(sp.diff(dV[i], self.q[j])
+                                    - sp.diff(self.forces[i], self.q[j])))
+        return M, C, K
+
+    def linearize(self, equilibrium, parameters=None, *, inputs=None,
+                  method: str = "auto") -> LinearModel:
+        r"""Linear model about an equilibrium.
 
         Parameters
         ----------
@@ -297,6 +344,12 @@ class LagrangeModel:
         ValueError
             If symbols are left unsubstituted, or the mass matrix is not positive definite.
         """
+        if method not in ("auto", "energies", "equations"):
+            raise ValueError(f"method must be 'auto', 'energies' or 'equations'; got {method!r}")
+        applies = self._energy_route_applies(inputs)
+        if method == "energies" and not applies:
+            raise ValueError("the energies route needs energies without inputs or explicit time "
+                             "dependence; use method='equations'")
         eom = self.equations_of_motion()
         xs = sp.symbols(f"_q0:{self.n_dof}")
         vs = sp.symbols(f"_v0:{self.n_dof}")
@@ -325,7 +378,10 @@ class LagrangeModel:
         def jac(vars_):
             return np.array([[evaluate(sp.diff(fi, v)) for v in vars_] for fi in f])
 
-        M, C, K = jac(acc), jac(vs), jac(xs)
+        if applies and method != "equations":
+            M, C, K = self._linearize_energies(equilibrium, parameters)
+        else:
+            M, C, K = jac(acc), jac(vs), jac(xs)
         sym = 0.5 * (M + M.T)
         if np.any(np.linalg.eigvalsh(sym) <= 0):
             raise ValueError(f"the mass matrix at the equilibrium is not positive definite: "

@@ -117,3 +117,29 @@ def test_bad_input():
         LagrangeModel([x], -x.diff(t) ** 2, x**2).linearize({x: 0.0})
     with pytest.raises(ValueError, match=r"equilibrium must give every coordinate"):
         model.linearize({}, {m: 1, ell: 1, g: 1, c: 1})
+
+
+def test_energy_route_equals_equation_route():
+    # the fast path (Hessians of T, V, Delta and the gyroscopic term of a non-natural T)
+    # against differentiation of the full equations of motion
+    q1, q2 = dynamicsymbols("q1 q2")
+    m, k, c, w, g = sp.symbols("m k c w g", positive=True)
+    # a bead system in a rotating frame: T has a part linear in the rates (Coriolis)
+    T = m / 2 * ((q1.diff(t) - w * q2) ** 2 + (q2.diff(t) + w * q1) ** 2) \
+        + m / 3 * sp.cos(q1) * q1.diff(t) * q2.diff(t)
+    V = k / 2 * (q1**2 + 2 * q2**2) + m * g * (1 - sp.cos(q2)) + k * q1**3
+    D = c / 2 * (q1.diff(t) ** 2 + q1.diff(t) * q2.diff(t) + q2.diff(t) ** 2)
+    model = LagrangeModel([q1, q2], T, V, D, forces=[0.3 * q2 - 0.1 * q1.diff(t), 0])
+    par = {m: 1.2, k: 5.0, c: 0.4, w: 0.7, g: 9.81}
+    for eq in ({q1: 0.0, q2: 0.0}, {q1: 0.2, q2: -0.1}):
+        fast = model.linearize(eq, par, method="energies")
+        full = model.linearize(eq, par, method="equations")
+        np.testing.assert_allclose(fast.mass, full.mass, rtol=1e-13, atol=1e-14)
+        np.testing.assert_allclose(fast.damping, full.damping, rtol=1e-13, atol=1e-14)
+        np.testing.assert_allclose(fast.stiffness, full.stiffness, rtol=1e-13, atol=1e-14)
+    assert abs(fast.damping[0, 1] - fast.damping[1, 0]) > 1.0  # the gyroscopic part is there
+    th, u = dynamicsymbols("theta u")
+    crane = LagrangeModel([th], u.diff(t) * th.diff(t) * sp.cos(th) + th.diff(t) ** 2,
+                          -sp.cos(th))
+    with pytest.raises(ValueError, match=r"the energies route needs energies without inputs"):
+        crane.linearize({th: 0.0}, method="energies")
