@@ -224,6 +224,78 @@ def case_simulate_chain(mode: str) -> Result:
                           "dense_seconds": dense_time, "n_dof": n, "steps": N})
 
 
+def pendulum_chain(n: int):
+    """Energies of an n-link planar pendulum with torsional springs and dampers at the joints."""
+    import sympy as sp
+    from sympy.physics.mechanics import dynamicsymbols
+
+    t = dynamicsymbols._t
+    q = dynamicsymbols(f"q1:{n + 1}")
+    m, ell, g, k, c = sp.symbols("m l g k c", positive=True)
+    x = y = T = V = 0
+    for i in range(n):
+        x, y = x + ell * sp.sin(q[i]), y - ell * sp.cos(q[i])
+        T += m / 2 * (sp.diff(x, t) ** 2 + sp.diff(y, t) ** 2)
+        V += m * g * y
+    rel = [q[0]] + [q[i] - q[i - 1] for i in range(1, n)]
+    V += sum(k / 2 * r**2 for r in rel)
+    D = sum(c / 2 * sp.diff(r, t) ** 2 for r in rel)
+    par = {m: 1.0, ell: 0.5, g: 9.81, k: 3.0, c: 0.2}
+    return q, T, V, D, par, (k, c)
+
+
+@case
+def case_lagrange_chain(mode: str) -> Result:
+    """Energies to numeric M, C, K of an n-link pendulum chain: mechlti vs LagrangesMethod."""
+    from sympy.physics.mechanics import LagrangesMethod, ReferenceFrame, dynamicsymbols
+
+    from mechlti.lagrange import LagrangeModel
+
+    sizes = {"full": (2, 4, 6), "quick": (2, 4, 6), "smoke": (2,)}[mode]
+    t = dynamicsymbols._t
+    notes, extra, worst = [], {}, 0.0
+    mech_total = base_total = 0.0
+    for n in sizes:
+        def ours(n=n):
+            q, T, V, D, par, _ = pendulum_chain(n)
+            return LagrangeModel(q, T, V, D).linearize({qi: 0.0 for qi in q}, par)
+
+        def theirs(n=n):
+            q, T, V, D, par, (k, c) = pendulum_chain(n)
+            qd = [qi.diff(t) for qi in q]
+            N = ReferenceFrame("N")
+            frames = [N.orientnew(f"A{i}", "Axis", [q[i], N.z]) for i in range(n)]
+            rel = [qd[0]] + [qd[i] - qd[i - 1] for i in range(1, n)]
+            forces = []
+            for i in range(n):  # joint dampers as equal and opposite torques
+                forces.append((frames[i], -c * rel[i] * N.z))
+                if i > 0:
+                    forces.append((frames[i - 1], c * rel[i] * N.z))
+            lm = LagrangesMethod(T - V, q, forcelist=forces, frame=N)
+            lm.form_lagranges_equations()
+            op = {**{qi: 0 for qi in q}, **{d: 0 for d in qd}}
+            A, _, _ = lm.linearize(q_ind=q, qd_ind=qd, A_and_B=True, op_point=op)
+            return np.array(A.subs(par), dtype=float)
+
+        reps = 1 if mode != "full" or n == 6 else 3
+        tm = median_time(ours, reps)
+        tb = median_time(theirs, reps)
+        lin = ours()
+        Mi = np.linalg.inv(lin.mass)
+        A_ours = np.block([[np.zeros((n, n)), np.eye(n)],
+                           [-Mi @ lin.stiffness, -Mi @ lin.damping]])
+        diff = float(np.max(np.abs(A_ours - theirs())))
+        worst = max(worst, diff)
+        notes.append(f"n = {n}: mechlti {tm:.3g} s, LagrangesMethod + linearize {tb:.3g} s, "
+                     f"ratio {tb / tm:.1f}x, max |A - A_sympy| = {diff:.1e}")
+        extra[f"ratio_n{n}"] = tb / tm
+        mech_total, base_total = tm, tb  # the ratio reported is the largest chain's
+    notes.append(f"the ratio above is for the largest chain, n = {sizes[-1]}; target >= 10x at "
+                 "n = 6; both sides build the energies from scratch")
+    return Result("lagrange_chain", mech_total, base_total, "sympy LagrangesMethod + linearize",
+                  worst, 10.0, notes, extra)
+
+
 # ---------------------------------------------------------------------------------------
 
 

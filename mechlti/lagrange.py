@@ -284,37 +284,83 @@ class LagrangeModel:
                 return False
         return True
 
+    def _linearize_equations(self, equilibrium, parameters, inputs):
+        """M, C, K as the Jacobian of the full equations of motion at rest."""
+        eom = self.equations_of_motion()
+        xs = sp.symbols(f"_q0:{self.n_dof}")
+        vs = sp.symbols(f"_v0:{self.n_dof}")
+        acc = sp.symbols(f"_a0:{self.n_dof}")
+        f = (eom.subs(dict(zip(self.qdd, acc, strict=True)))  # second derivatives first
+             .subs(dict(zip(self.qd, vs, strict=True)))
+             .subs(dict(zip(self.q, xs, strict=True))))
+        at = {**{v: 0 for v in vs}, **{a: 0 for a in acc}}
+        for qi, val in dict(equilibrium).items():
+            at[xs[self.q.index(qi)]] = val
+        whole = self._numeric(f, parameters, inputs)
+        left = (whole.free_symbols - {self.t} - set(xs) - set(vs) - set(acc)
+                | whole.atoms(sp.core.function.AppliedUndef))
+        if left:
+            raise ValueError(f"parameters left unsubstituted: {sorted(map(str, left))}")
+
+        def jac(vars_):
+            return np.array([[float(sp.diff(fi, v).subs(at)) for v in vars_] for fi in whole])
+
+        return jac(acc), jac(vs), jac(xs)
+
     def _linearize_energies(self, equilibrium, parameters):
         """M, C, K as second derivatives of the energies at the equilibrium (fast path).
 
         With T = T2 + T1 + T0 (quadratic, linear and free of the rates), at rest:
         M = d2T/dqd2, C = d2(Delta)/dqd2 + G - dphi/dqd, K = d2(V - T0)/dq2 - dphi/dq, with the
-        gyroscopic G_ij = da_i/dq_j - da_j/dq_i of T1 = a(q).qd.
+        gyroscopic G_ij = da_i/dq_j - da_j/dq_i of T1 = a(q).qd. The rates' derivatives are
+        taken after the coordinates and parameters are replaced by numbers, so that they act
+        on polynomials with numeric coefficients.
         """
-        rest = {d: 0 for d in self.qd}
-        at = dict(equilibrium)
-        values = dict(parameters or {})
-
-        def num(expr):
-            return self._numeric(expr, values, None).subs(rest).subs(at)
-
         n = self.n_dof
-        M = np.zeros((n, n))
-        C = np.zeros((n, n))
-        K = np.zeros((n, n))
-        dT = [sp.diff(self.T, v) for v in self.qd]
-        a = [d.subs(rest) for d in dT]  # coefficients of T1
-        T0 = self.T.subs(rest)
-        dV = [sp.diff(self.V - T0, q) for q in self.q]
-        dD = [sp.diff(self.D, v) for v in self.qd]
-        for i in range(n):
-            for j in range(n):
-                M[i, j] = float(num(sp.diff(dT[i], self.qd[j])))
-                C[i, j] = float(num(sp.diff(dD[i], self.qd[j])
-                                    + sp.diff(a[i], self.q[j]) - sp.diff(a[j], self.q[i])
-                                    - sp.diff(self.forces[i], self.qd[j])))
-                K[i, j] = float(num(sp.diff(dV[i], self.q[j])
-                                    - sp.diff(self.forces[i], self.q[j])))
+        s_ = sp.symbols(f"_s0:{n}")
+        v_ = sp.symbols(f"_v0:{n}")
+        values = {k: v for k, v in dict(parameters or {}).items()}
+        at = {s_[self.q.index(k)]: v for k, v in dict(equilibrium).items()}
+        zero_v = {v: 0 for v in v_}
+
+        def plain(e):  # rates -> v, coordinates -> s, parameters -> numbers
+            e = e.subs(dict(zip(self.qd, v_, strict=True))).subs(dict(zip(self.q, s_, strict=True)))
+            return e.subs(values) if values else e
+
+        T, V, D = plain(self.T), plain(self.V), plain(self.D)
+        phi = [plain(f) for f in self.forces]
+        left = set().union(*(e.free_symbols for e in (T, V, D, *phi))) - set(s_) - set(v_)
+        if left:
+            raise ValueError(f"parameters left unsubstituted: {sorted(map(str, left))}")
+        Tq, Dq = T.subs(at), D.subs(at)  # numeric polynomials in the rates
+        T0 = T.subs(zero_v)
+        a = [sp.diff(T, v).subs(zero_v) for v in v_]  # T1 = a(q).v
+        W = V - T0
+
+        def num(e):
+            return float(e.subs(zero_v).subs(at))
+
+        def quadratic_form(e):  # Hessian in the rates of a numeric polynomial, via its terms
+            poly = sp.Poly(sp.expand(e), *v_)
+            H = np.zeros((n, n))
+            for powers, coef in poly.terms():
+                if sum(powers) != 2:
+                    continue
+                idx = [i for i, p in enumerate(powers) for _ in range(p)]
+                i, j = idx
+                if i == j:
+                    H[i, i] += 2.0 * float(coef)
+                else:
+                    H[i, j] += float(coef)
+                    H[j, i] += float(coef)
+            return H
+
+        M = quadratic_form(Tq)
+        C = quadratic_form(Dq) + np.array(
+            [[num(sp.diff(a[i], s_[j]) - sp.diff(a[j], s_[i]) - sp.diff(phi[i], v_[j]))
+              for j in range(n)] for i in range(n)])
+        K = np.array([[num(sp.diff(W, s_[i], s_[j]) - sp.diff(phi[i], s_[j]))
+                       for j in range(n)] for i in range(n)])
         return M, C, K
 
     def linearize(self, equilibrium, parameters=None, *, inputs=None,
@@ -350,38 +396,16 @@ class LagrangeModel:
         if method == "energies" and not applies:
             raise ValueError("the energies route needs energies without inputs or explicit time "
                              "dependence; use method='equations'")
-        eom = self.equations_of_motion()
-        xs = sp.symbols(f"_q0:{self.n_dof}")
-        vs = sp.symbols(f"_v0:{self.n_dof}")
-        acc = sp.symbols(f"_a0:{self.n_dof}")
-        f = (eom.subs(dict(zip(self.qdd, acc, strict=True)))  # second derivatives first
-             .subs(dict(zip(self.qd, vs, strict=True)))
-             .subs(dict(zip(self.q, xs, strict=True))))
-        at = {**{v: 0 for v in vs}, **{a: 0 for a in acc}}
-        for qi, val in dict(equilibrium).items():
+        for qi in dict(equilibrium):
             if qi not in self.q:
                 raise ValueError(f"equilibrium names {qi}, not one of the coordinates {self.q}")
-            at[xs[self.q.index(qi)]] = val
-        if len(at) != 3 * self.n_dof:
+        if len(dict(equilibrium)) != self.n_dof:
             raise ValueError(f"equilibrium must give every coordinate {self.q}; got "
                              f"{list(dict(equilibrium))}")
-
-        whole = self._numeric(f, parameters, inputs)
-        left = (whole.free_symbols - {self.t} - set(xs) - set(vs) - set(acc)
-                | whole.atoms(sp.core.function.AppliedUndef))
-        if left:
-            raise ValueError(f"parameters left unsubstituted: {sorted(map(str, left))}")
-
-        def evaluate(expr):
-            return float(self._numeric(expr, parameters, inputs).subs(at))
-
-        def jac(vars_):
-            return np.array([[evaluate(sp.diff(fi, v)) for v in vars_] for fi in f])
-
         if applies and method != "equations":
             M, C, K = self._linearize_energies(equilibrium, parameters)
         else:
-            M, C, K = jac(acc), jac(vs), jac(xs)
+            M, C, K = self._linearize_equations(equilibrium, parameters, inputs)
         sym = 0.5 * (M + M.T)
         if np.any(np.linalg.eigvalsh(sym) <= 0):
             raise ValueError(f"the mass matrix at the equilibrium is not positive definite: "
