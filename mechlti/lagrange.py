@@ -15,9 +15,10 @@ Eq. 1.22,
 and the linear model about an equilibrium is :math:`\mathbf M\delta\ddot{\mathbf q} +
 \mathbf C\delta\dot{\mathbf q} + \mathbf K\delta\mathbf q = \delta\boldsymbol\phi` (Eqs. 1.47 to 1.53).
 
-This is the first part of the modeling issue: the energies-to-equations route and its
-linearization by differentiation of the equations of motion. The Hessian fast path, the
-symbolic equilibria and the Chapter 1 example gallery are still to come.
+This is the first part of the modeling issue: equations of motion, numeric equilibria of
+one-dof models, and linearization both from the energies' second derivatives (the fast
+path) and from the full equations of motion. Symbolic equilibria, input matrices and the
+Chapter 1 example gallery are still to come.
 """
 
 from __future__ import annotations
@@ -365,7 +366,7 @@ class LagrangeModel:
 
     def linearize(self, equilibrium, parameters=None, *, inputs=None,
                   method: str = "auto") -> LinearModel:
-        r"""Linear model about an equilibrium.
+        r"""Linear model about an equilibrium (Eqs. 1.47 to 1.53).
 
         Parameters
         ----------
@@ -375,6 +376,10 @@ class LagrangeModel:
             Values of the symbols [SI]
         inputs : dict, optional
             Values of the inputs and their derivatives at the equilibrium [SI]
+        method : {"auto", "energies", "equations"}, optional
+            ``"energies"``: second derivatives of T, V and Δ at the equilibrium, the fast
+            path (energies without explicit time dependence); ``"equations"``: the Jacobian
+            of the full equations of motion; ``"auto"``: the first when it applies
 
         Returns
         -------

@@ -81,7 +81,7 @@ NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system"
            "convention", "endpoint", "harmonics", "order", "samples_per_period", "fit", "band",
            "cycles", "hz", "columns", "what", "time", "signal", "record", "real", "imag",
            "magnitude", "frf", "elements", "equilibrium", "parameters", "inputs", "search",
-           "samples"}
+           "samples", "method"}
 
 
 def _params(func):
