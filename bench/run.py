@@ -183,7 +183,7 @@ def case_simulate_chain(mode: str) -> Result:
     from mechlti import discrete
 
     n, N = {"full": (50, 100_000), "quick": (50, 100_000), "smoke": (10, 2_000)}[mode]
-    repeats = {"full": 9, "quick": 5, "smoke": 1}[mode]
+    repeats = {"full": 15, "quick": 9, "smoke": 1}[mode]
     T = 1e-3
     chain = spring_chain(n)
     sys = chain.ss("displacement", dofs=[0, n - 1], name="chain")  # both ends

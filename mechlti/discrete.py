@@ -286,9 +286,13 @@ def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH):
     ub[:, :N] = u
     # U[:, b] stacks u[:, bL], u[:, bL + 1], ..., u[:, bL + L - 1]
     U = ub.reshape(m, nb, L).transpose(2, 0, 1).reshape(L * m, nb)
-    pg = [gamma]  # Phi^l Gamma, l = 0 .. L - 1
-    for _ in range(L - 1):
-        pg.append(phi @ pg[-1])
+    # Phi^l Gamma for l = 0 .. L-1 by doubling: log2(L) matrix products instead of L small
+    # ones (many small BLAS calls cost more in thread wake-ups than in arithmetic)
+    block, P = gamma, phi
+    while block.shape[1] < L * m:
+        block = np.hstack([block, P @ block])
+        P = P @ P
+    pg = [block[:, j * m:(j + 1) * m] for j in range(L)]
     drive = np.hstack(pg[::-1]) @ U  # R @ U, R = [Phi^(L-1) Gamma, ..., Gamma]
     phiL = np.eye(n)
     sq, e = phi, L
@@ -300,21 +304,23 @@ def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH):
     xb = np.asarray(x0, dtype=float)
     for b in range(nb):  # N / L sequential steps
         X[:, b] = xb
-        xb = phiL @ xb + drive[:, b]
+        xb = np.einsum("ij,j->i", phiL, xb) + drive[:, b]  # no BLAS thread wake-ups
     lag = np.subtract.outer(np.arange(L), np.arange(L)) - 1  # j - 1 - i
 
     def outputs(Cm, Dm):
         q = Cm.shape[0]
-        rows = [Cm]  # C Phi^j, j = 0 .. L - 1
-        for _ in range(L - 1):
-            rows.append(rows[-1] @ phi)
-        markov = np.stack([Cm @ g for g in pg])  # (L, q, m): C Phi^l Gamma
+        stack, P = Cm, phi  # C Phi^j, j = 0 .. L - 1, by doubling
+        while stack.shape[0] < L * q:
+            stack = np.vstack([stack, stack @ P])
+            P = P @ P
+        stack = stack[:L * q]
+        markov = (stack @ gamma).reshape(L, q, m)  # C Phi^l Gamma
         T4 = np.zeros((L, L, q, m))
         below = lag >= 0
         T4[below] = markov[lag[below]]
         T4[np.arange(L), np.arange(L)] = Dm
         T = T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
-        Y = np.vstack(rows) @ X + T @ U  # row j q + r: signal r at sample b L + j
+        Y = stack @ X + T @ U  # row j q + r: signal r at sample b L + j
         return Y.reshape(L, q, nb).transpose(1, 2, 0).reshape(q, nb * L)[:, :N]
 
     y = outputs(C, D)
