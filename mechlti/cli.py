@@ -172,12 +172,17 @@ def _sdof(args) -> int:
         ("step: overshoot", _fmt(metrics.overshoot, "%")),
         ("step: settling time 2 %", _fmt(metrics.settling_time, "s")),
     ]
-    width = max(len(r[0]) for r in rows)
-    for label, value in rows:
-        print(f"{label:<{width}}  {value}")
-    if args.plot is not None:
-        print(f"{'plot written to':<{width}}  {args.plot}")
+    _print_table(rows, args.plot)
     return 0
+
+
+def _print_table(rows, plot=None) -> None:
+    """Print (label, text) rows aligned, and where the plot went."""
+    if plot is not None:
+        rows = [*rows, ("plot written to", plot)]
+    width = max(len(label) for label, _ in rows)
+    for label, text in rows:
+        print(f"{label:<{width}}  {text}")
 
 
 def _design(args) -> int:
@@ -218,12 +223,9 @@ def _design(args) -> int:
         b = data["band"]
         rows.append(("usable band", f"{_fmt(b['low'], 'rad/s')} to {_fmt(b['high'], 'rad/s')} "
                                     f"(r = {_fmt(b['low_ratio'])} to {_fmt(b['high_ratio'])})", ""))
-    width = max(len(row[0]) for row in rows)
-    for label, value, unit in rows:
-        text = _fmt(value, unit) if isinstance(value, float) else ("n/a" if value is None else value)
-        print(f"{label:<{width}}  {text}")
-    if args.plot is not None:
-        print(f"{'plot written to':<{width}}  {args.plot}")
+    _print_table([(label, _fmt(value, unit) if isinstance(value, float)
+                   else ("n/a" if value is None else value)) for label, value, unit in rows],
+                 args.plot)
     return 0
 
 
