@@ -4,31 +4,44 @@ This module uses sympy; ``import mechlti`` does not import it.
 
 A :class:`LagrangeModel` holds the generalized coordinates :math:`\mathbf q(t)` (sympy
 ``dynamicsymbols``), the kinetic energy :math:`T(\mathbf q, \dot{\mathbf q}, t)`, the potential
-energy :math:`V(\mathbf q)`, Rayleigh's dissipation function :math:`\Delta(\mathbf q, \dot{\mathbf q})`
-and the generalized forces :math:`\boldsymbol\phi` of the inputs. The equations of motion are
-Eq. 1.22,
+energy :math:`V(\mathbf q, t)`, Rayleigh's dissipation function :math:`\Delta(\mathbf q,
+\dot{\mathbf q}, t)`, the power :math:`\Pi` supplied by force-controlled sources and any further
+generalized forces. The equations of motion are Eq. 1.22,
 
 .. math:: \frac{d}{dt}\frac{\partial T}{\partial\dot{\mathbf q}} - \frac{\partial T}{\partial\mathbf q}
           + \frac{\partial V}{\partial\mathbf q} + \frac{\partial\Delta}{\partial\dot{\mathbf q}}
-          = \boldsymbol\phi,
+          - \frac{\partial\Pi}{\partial\dot{\mathbf q}} = \boldsymbol\phi_{\rm ext},
 
-and the linear model about an equilibrium is :math:`\mathbf M\delta\ddot{\mathbf q} +
-\mathbf C\delta\dot{\mathbf q} + \mathbf K\delta\mathbf q = \delta\boldsymbol\phi` (Eqs. 1.47 to 1.53).
+or, in the book's form (Eq. 1.39), :math:`\mathbf m(\mathbf q)\ddot{\mathbf q} + \mathbf h =
+\boldsymbol\phi_p + \boldsymbol\phi_m + \boldsymbol\phi_f + \boldsymbol\phi_d`.
 
-This is the first part of the modeling issue: equations of motion, numeric equilibria of
-one-dof models, and linearization both from the energies' second derivatives (the fast
-path) and from the full equations of motion. Symbolic equilibria, input matrices and the
-Chapter 1 example gallery are still to come.
+**Inputs.** Any function of time other than the coordinates is an input. An input that
+appears in T, V or Δ is *motion-driven* (a prescribed displacement, angle or rate: the cart
+position u(t) of the overhead crane); one that appears only in Π or in the generalized forces
+is *force-driven* (a force or torque). The linear model keeps them apart: each input and
+each of its time derivatives that enters the equations is an input channel, named ``u``,
+``u_dot``, ``u_ddot``, with the column :math:`\partial\boldsymbol\phi/\partial(\cdot)` of the
+input matrix.
+
+**Names.** Wherever a dict of values is taken, its keys may be the sympy objects or their
+names: ``"m"`` for the symbol m, ``"theta"`` for the coordinate θ(t), ``"u_ddot"`` for
+:math:`\ddot u(t)`.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import sympy as sp
 
-__all__ = ["LagrangeModel", "LinearModel", "stability_class"]
+__all__ = ["LagrangeModel", "LinearModel", "LinearSweep", "Equilibrium", "GeneralizedForces",
+           "stability_class"]
+
+_Undef = sp.core.function.AppliedUndef
+_SUFFIX = ("", "_dot", "_ddot", "_dddot")
+_RESIDUAL_TOL = 1e-6
 
 
 def stability_class(damping, stiffness) -> str:
@@ -66,28 +79,84 @@ def stability_class(damping, stiffness) -> str:
     return "unstable"
 
 
+def _name(f) -> str:
+    """theta(t) -> 'theta'."""
+    return f.func.__name__
+
+
+@dataclass(frozen=True)
+class GeneralizedForces:
+    r"""The parts of the book's governing equation :math:`m\ddot q + h = \phi_p + \phi_m +
+    \phi_f + \phi_d` (Eqs. 1.36 to 1.39), one entry per coordinate (sympy matrices).
+
+    ``potential``, ``dissipative`` and ``h`` are taken with the motion inputs set to zero;
+    ``motion`` holds every term that involves a motion input, whichever energy it comes
+    from, as the book assigns them (its Ex. 1.6.9 and 1.8.2); ``force`` is
+    :math:`\partial\Pi/\partial\dot q` plus the generalized forces given.
+    """
+
+    mass: sp.Matrix
+    h: sp.Matrix
+    potential: sp.Matrix
+    motion: sp.Matrix
+    force: sp.Matrix
+    dissipative: sp.Matrix
+
+    @property
+    def total(self) -> sp.Matrix:
+        r""":math:`\phi = \phi_p + \phi_m + \phi_f + \phi_d`."""
+        return self.potential + self.motion + self.force + self.dissipative
+
+
 @dataclass(frozen=True)
 class LinearModel:
-    """Linear model about an equilibrium (SI units of the coordinates).
+    r"""Linear model about an equilibrium,
+    :math:`\mathbf M\delta\ddot{\mathbf q} + \mathbf C\delta\dot{\mathbf q} + \mathbf K\delta\mathbf q
+    = \mathbf E\,\delta\mathbf w` (Eq. 1.53; SI units of the coordinates).
 
-    :math:`\\mathbf M\\ddot{\\mathbf q} + \\mathbf C\\dot{\\mathbf q} + \\mathbf K\\mathbf q =
-    \\boldsymbol\\phi`.
+    ``input_matrix`` E has one column per input channel (``input_names``, with
+    ``input_kinds`` "force" or "motion"). A model whose mass matrix is zero is a first-order
+    model (Ex. 1.6.10): :math:`\mathbf C\delta\dot{\mathbf q} + \mathbf K\delta\mathbf q =
+    \mathbf E\delta\mathbf w`.
     """
 
     mass: np.ndarray
     damping: np.ndarray
     stiffness: np.ndarray
     equilibrium: dict
+    input_matrix: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    input_names: tuple = ()
+    input_kinds: tuple = ()
+    coordinate_names: tuple = ()
+
+    @property
+    def n_dof(self) -> int:
+        """Number of coordinates."""
+        return self.mass.shape[0]
+
+    @property
+    def first_order(self) -> bool:
+        """True when the mass matrix is zero (a first-order model)."""
+        return not np.any(self.mass)
+
+    def _state_matrices(self):
+        n = self.n_dof
+        E = self.input_matrix if self.input_matrix.size else np.zeros((n, 0))
+        if self.first_order:
+            return (-np.linalg.solve(self.damping, self.stiffness),
+                    np.linalg.solve(self.damping, E))
+        Mi_K = np.linalg.solve(self.mass, self.stiffness)
+        Mi_C = np.linalg.solve(self.mass, self.damping)
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Mi_K, -Mi_C]])
+        B = np.vstack([np.zeros((n, E.shape[1])), np.linalg.solve(self.mass, E)])
+        return A, B
 
     @property
     def stability(self) -> str:
-        """Stability class of a one-dof model (Eq. 1.54, corrected); n-dof: from eigenvalues."""
-        if self.mass.shape == (1, 1):
+        """Stability class: Eq. 1.54 (corrected) for one dof, else from the eigenvalues."""
+        if self.mass.shape == (1, 1) and not self.first_order:
             return stability_class(self.damping[0, 0], self.stiffness[0, 0])
-        n = self.mass.shape[0]
-        A = np.block([[np.zeros((n, n)), np.eye(n)],
-                      [-np.linalg.solve(self.mass, self.stiffness),
-                       -np.linalg.solve(self.mass, self.damping)]])
+        A, _ = self._state_matrices()
         re = np.linalg.eigvals(A).real
         scale = max(float(np.max(np.abs(A))), 1.0)
         if np.all(re < -1e-12 * scale):
@@ -100,10 +169,19 @@ class LinearModel:
         """The one-dof model as a :class:`mechlti.SecondOrderSystem` (needs m > 0, c >= 0, k > 0)."""
         from .systems import SecondOrderSystem
 
-        if self.mass.shape != (1, 1):
-            raise ValueError(f"a SecondOrderSystem has one degree of freedom; this model has "
-                             f"{self.mass.shape[0]}")
+        if self.mass.shape != (1, 1) or self.first_order:
+            raise ValueError(f"a SecondOrderSystem has one degree of freedom and a mass; this "
+                             f"model has {self.n_dof} dof and mass {self.mass.tolist()}")
         return SecondOrderSystem(self.mass[0, 0], self.damping[0, 0], self.stiffness[0, 0])
+
+    def to_first_order_system(self):
+        """A one-coordinate first-order model as a :class:`mechlti.FirstOrderSystem`."""
+        from .systems import FirstOrderSystem
+
+        if self.mass.shape != (1, 1) or not self.first_order:
+            raise ValueError("a FirstOrderSystem needs one coordinate and no mass; this model "
+                             f"has {self.n_dof} coordinates and mass {self.mass.tolist()}")
+        return FirstOrderSystem.from_spring_damper(self.damping[0, 0], self.stiffness[0, 0])
 
     def to_multidof_system(self, input_matrix=None):
         """The model as a :class:`mechlti.MultiDofSystem`.
@@ -111,11 +189,105 @@ class LinearModel:
         Parameters
         ----------
         input_matrix : array_like, optional
-            Input matrix E [-]
+            Input matrix E; the model's own by default [-]
         """
         from .systems import MultiDofSystem
 
+        if input_matrix is None and self.input_matrix.size:
+            input_matrix = self.input_matrix
         return MultiDofSystem(self.mass, self.damping, self.stiffness, input_matrix)
+
+    def ss(self, inputs=None, outputs: str = "coordinates", name: str | None = None):
+        """The linear model as a python-control ``StateSpace`` with named signals.
+
+        Parameters
+        ----------
+        inputs : sequence of str, optional
+            Input channels to keep, by name (``"tau"``, ``"u_ddot"``); all by default [-]
+        outputs : {"coordinates", "states"}, optional
+            The coordinates' perturbations, or every state [-]
+        name : str, optional
+            System name [-]
+
+        Returns
+        -------
+        control.StateSpace
+            States ``theta``, ``theta_dot``, ... (the coordinates' names); inputs as named;
+            outputs the coordinates (or the states).
+        """
+        import control as ct
+
+        A, B = self._state_matrices()
+        names = list(self.input_names)
+        keep = names if inputs is None else list(inputs)
+        for k in keep:
+            if k not in names:
+                raise ValueError(f"inputs must name input channels of the model {names}; "
+                                 f"got {k!r}")
+        B = B[:, [names.index(k) for k in keep]]
+        n = self.n_dof
+        coords = list(self.coordinate_names) or [f"q{i}" for i in range(n)]
+        states = coords if self.first_order else coords + [f"{c}_dot" for c in coords]
+        if outputs == "coordinates":
+            C, out = np.eye(len(states))[:n], coords
+        elif outputs == "states":
+            C, out = np.eye(len(states)), states
+        else:
+            raise ValueError(f"outputs must be 'coordinates' or 'states'; got {outputs!r}")
+        if not keep:  # python-control wants at least one input column
+            B, keep = np.zeros((len(states), 1)), ["none"]
+        return ct.ss(A, B, C, np.zeros((C.shape[0], B.shape[1])), states=states, inputs=keep,
+                     outputs=out, name=name)
+
+
+@dataclass(frozen=True)
+class LinearSweep:
+    """Linear models over a sweep of parameter values: arrays of shape (..., n, n) and
+    (..., n, p), broadcast over the parameter arrays."""
+
+    mass: np.ndarray
+    damping: np.ndarray
+    stiffness: np.ndarray
+    input_matrix: np.ndarray
+    input_names: tuple
+
+    @property
+    def natural_frequency(self) -> np.ndarray:
+        """One dof: :math:`\\sqrt{k/m}` (NaN where k/m < 0) [rad/s]."""
+        self._one_dof()
+        with np.errstate(invalid="ignore"):
+            return np.sqrt(self.stiffness[..., 0, 0] / self.mass[..., 0, 0])
+
+    @property
+    def damping_ratio(self) -> np.ndarray:
+        """One dof: :math:`c/(2\\sqrt{km})` (NaN where k/m < 0) [-]."""
+        self._one_dof()
+        with np.errstate(invalid="ignore"):
+            return self.damping[..., 0, 0] / (2.0 * np.sqrt(self.stiffness[..., 0, 0]
+                                                             * self.mass[..., 0, 0]))
+
+    def _one_dof(self):
+        if self.mass.shape[-2:] != (1, 1):
+            raise ValueError(f"natural_frequency and damping_ratio are for one dof; this "
+                             f"sweep has {self.mass.shape[-1]}")
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """An equilibrium state :math:`\\dot{\\mathbf q} = 0` (Eq. 1.46).
+
+    ``coordinates`` maps each coordinate's name to its value (a float, or a sympy
+    expression from the symbolic route); ``stability`` is None when symbols remain;
+    ``method`` says how the root was found. ``eq["theta"]`` reads a coordinate.
+    """
+
+    coordinates: dict
+    stiffness: object
+    stability: str | None
+    method: str
+
+    def __getitem__(self, name):
+        return self.coordinates[name]
 
 
 class LagrangeModel:
@@ -126,14 +298,17 @@ class LagrangeModel:
     coordinates : sequence of sympy functions of time
         Generalized coordinates, e.g. ``sympy.physics.mechanics.dynamicsymbols("theta")``.
     kinetic : sympy expression
-        Kinetic energy :math:`T(\mathbf q, \dot{\mathbf q}, t)` [J]
+        Kinetic energy :math:`T(\mathbf q, \dot{\mathbf q}, t)`; 0 for a first-order model [J]
     potential : sympy expression, optional
-        Potential energy :math:`V(\mathbf q)` [J]
+        Potential energy :math:`V(\mathbf q, t)` [J]
     dissipation : sympy expression, optional
-        Rayleigh dissipation function :math:`\Delta(\mathbf q, \dot{\mathbf q})` [W]
+        Rayleigh dissipation function :math:`\Delta(\mathbf q, \dot{\mathbf q}, t)`; for Coulomb
+        friction :math:`\mu N|v_R|` (Sect. 1.8) [W]
+    power : sympy expression, optional
+        Power supplied by force-controlled sources, :math:`\Pi`, linear in the rates;
+        :math:`\phi_f = \partial\Pi/\partial\dot{\mathbf q}` (Eq. 1.31) [W]
     forces : sequence of sympy expressions, optional
-        Generalized forces :math:`\boldsymbol\phi` of the force-driven inputs, one per
-        coordinate [N or N·m]
+        Further generalized forces, one per coordinate, added to :math:`\phi_f` [N or N·m]
     time : sympy symbol, optional
         The time symbol; ``sympy.physics.mechanics.dynamicsymbols._t`` by default.
 
@@ -148,9 +323,12 @@ class LagrangeModel:
     ...                      c * th.diff(t)**2 / 2)
     >>> sp.simplify(pend.equations_of_motion()[0])
     c*Derivative(theta(t), t) + g*l*m*sin(theta(t)) + l**2*m*Derivative(theta(t), (t, 2))
+    >>> lin = pend.linearize({"theta": 0}, {"m": 1, "l": 1, "g": 9.81, "c": 0.5})
+    >>> lin.stiffness, lin.stability
+    (array([[9.81]]), 'asymptotically stable')
     """
 
-    def __init__(self, coordinates, kinetic, potential=0, dissipation=0, forces=None,
+    def __init__(self, coordinates, kinetic, potential=0, dissipation=0, power=0, forces=None,
                  time=None):
         from sympy.physics.mechanics import dynamicsymbols
 
@@ -159,31 +337,137 @@ class LagrangeModel:
         if not q:
             raise ValueError("coordinates must hold at least one generalized coordinate")
         for qi in q:
-            if not (isinstance(qi, sp.Expr) and isinstance(qi, sp.core.function.AppliedUndef)
-                    and qi.args == (self.t,)):
+            if not (isinstance(qi, _Undef) and qi.args == (self.t,)):
                 raise ValueError(f"coordinates must be functions of time such as "
                                  f"dynamicsymbols('q'); got {qi!r}")
+        if len(set(q)) != len(q):
+            raise ValueError(f"coordinates must be distinct; got {q}")
         self.q = q
         self.qd = [qi.diff(self.t) for qi in q]
         self.qdd = [qi.diff(self.t, 2) for qi in q]
         self.T = sp.sympify(kinetic)
         self.V = sp.sympify(potential)
         self.D = sp.sympify(dissipation)
+        self.P = sp.sympify(power)
         n = len(q)
         self.forces = sp.zeros(n, 1) if forces is None else sp.Matrix(list(forces))
         if self.forces.shape != (n, 1):
             raise ValueError(f"forces must hold one generalized force per coordinate ({n}); "
                              f"got {self.forces.shape[0]}")
-        moving = set(q) | set(self.qd)
-        if not (self.T.free_symbols | self.T.atoms(sp.core.function.AppliedUndef)
-                | self.T.atoms(sp.Derivative)) & moving:
-            raise ValueError("kinetic must depend on the coordinates' rates: the kinetic energy "
-                             f"{self.T} does not involve {self.qd}")
+        exprs = (self.T, self.V, self.D, self.P, *self.forces)
+        funcs = set().union(*(e.atoms(_Undef) for e in exprs))
+        for qi in q:
+            if qi not in funcs:
+                raise ValueError(f"the energies do not depend on the coordinate {qi}: T, V, "
+                                 "Delta, Pi and the forces all leave it out")
+        rates = set(self.qd)
+        if not any(e.atoms(sp.Derivative) & rates for e in (self.T, self.D)):
+            raise ValueError("kinetic (or, for a first-order model, dissipation) must depend on "
+                             f"the coordinates' rates {self.qd}: T = {self.T}, Delta = {self.D}")
+        others = sorted((f for f in funcs if f not in q and f.args == (self.t,)), key=_name)
+        bad = [f for f in funcs if f not in q and f.args != (self.t,)]
+        if bad:
+            raise ValueError(f"functions other than of time alone are not supported: {bad}")
+        motion = set().union(*(e.atoms(_Undef) for e in (self.T, self.V, self.D)))
+        self.motion_inputs = [f for f in others if f in motion]
+        self.force_inputs = [f for f in others if f not in motion]
+        self.inputs = self.motion_inputs + self.force_inputs
 
+    # -- names and plain symbols -------------------------------------------------------
     @property
     def n_dof(self) -> int:
         """Number of generalized coordinates."""
         return len(self.q)
+
+    @property
+    def coordinate_names(self) -> tuple:
+        """Names of the coordinates, e.g. ``("theta",)``."""
+        return tuple(_name(qi) for qi in self.q)
+
+    @cached_property
+    def parameters(self) -> tuple:
+        """The symbols of the model other than time, sorted by name."""
+        exprs = (self.T, self.V, self.D, self.P, *self.forces)
+        free = set().union(*(e.free_symbols for e in exprs)) - {self.t}
+        return tuple(sorted(free, key=str))
+
+    @cached_property
+    def _plain(self):
+        """Real symbols standing for the coordinates, rates, accelerations and inputs."""
+        n = self.n_dof
+        names = self.coordinate_names
+        s = [sp.Dummy(nm, real=True) for nm in names]
+        v = [sp.Dummy(nm + "_dot", real=True) for nm in names]
+        a = [sp.Dummy(nm + "_ddot", real=True) for nm in names]
+        w = {}  # input derivative -> (symbol, channel name, kind), inputs' order, then order
+        for f in self.inputs:
+            kind = "motion" if f in self.motion_inputs else "force"
+            for k, suffix in enumerate(_SUFFIX):
+                w[f.diff(self.t, k) if k else f] = (sp.Dummy(_name(f) + suffix, real=True),
+                                                    _name(f) + suffix, kind)
+        derivs = sorted(w.items(), key=lambda kv: -getattr(kv[0], "derivative_count", 0))
+        forward = dict([*zip(self.qdd, a, strict=True), *zip(self.qd, v, strict=True),
+                        *((k, val[0]) for k, val in derivs), *zip(self.q, s, strict=True)])
+        back = {sym: f for f, sym in forward.items()}
+        return {"s": s, "v": v, "a": a, "w": w, "forward": forward, "back": back, "n": n}
+
+    @cached_property
+    def _plain_energies(self):
+        """T, V, Delta, Pi and the forces in the plain symbols."""
+        return ([self._to_plain(e) for e in (self.T, self.V, self.D, self.P)],
+                [self._to_plain(f) for f in self.forces])
+
+    def _to_plain(self, expr):
+        # xreplace works top-down, so a derivative is replaced whole before its function
+        return sp.sympify(expr).xreplace(self._plain["forward"])
+
+    def _to_func(self, expr):
+        return expr.xreplace(self._plain["back"])
+
+    def _key(self, key):
+        """A value's key, a sympy object or a name, as the plain symbol or parameter."""
+        p = self._plain
+        if isinstance(key, str):
+            for qi, si in zip(self.coordinate_names, p["s"], strict=True):
+                if key == qi:
+                    return si
+            for sym, nm, _ in p["w"].values():
+                if key == nm:
+                    return sym
+            for par in self.parameters:
+                if key == str(par):
+                    return par
+            raise ValueError(f"{key!r} names no coordinate, input or parameter of the model; "
+                             f"they are {list(self.coordinate_names)}, "
+                             f"{[nm for _, nm, _ in p['w'].values()]} and "
+                             f"{[str(x) for x in self.parameters]}")
+        key = sp.sympify(key)
+        if key in p["w"]:
+            return p["w"][key][0]
+        if key in self.q:
+            return p["s"][self.q.index(key)]
+        return key
+
+    def _values(self, *dicts):
+        out = {}
+        for d in dicts:
+            for k, val in dict(d or {}).items():
+                out[self._key(k)] = sp.sympify(val)
+        return out
+
+    # -- equations ------------------------------------------------------------------------
+    @cached_property
+    def _plain_eom(self) -> sp.Matrix:
+        p = self._plain
+        (T, V, D, P), F = self._plain_energies
+        rows = []
+        for i in range(self.n_dof):
+            s, v = p["s"][i], p["v"][i]
+            dTdv = sp.diff(T, v)
+            ddt = self._to_plain(sp.diff(self._to_func(dTdv), self.t)) if dTdv != 0 else 0
+            rows.append(ddt - sp.diff(T, s) + sp.diff(V, s) + sp.diff(D, v) - sp.diff(P, v)
+                        - F[i])
+        return sp.Matrix(rows)
 
     def equations_of_motion(self) -> sp.Matrix:
         r"""Left-hand sides that vanish along motions (Eq. 1.22).
@@ -192,123 +476,320 @@ class LagrangeModel:
         -------
         sympy.Matrix
             :math:`\frac{d}{dt}\frac{\partial T}{\partial\dot q_i} - \frac{\partial T}{\partial q_i}
-            + \frac{\partial V}{\partial q_i} + \frac{\partial\Delta}{\partial\dot q_i} - \phi_i`,
-            i = 1..n.
+            + \frac{\partial V}{\partial q_i} + \frac{\partial\Delta}{\partial\dot q_i}
+            - \frac{\partial\Pi}{\partial\dot q_i} - \phi_i`, i = 1..n.
         """
-        rows = []
-        for i, (qi, qdi) in enumerate(zip(self.q, self.qd, strict=True)):
-            dTdqd = sp.diff(self.T, qdi)
-            rows.append(sp.diff(dTdqd, self.t) - sp.diff(self.T, qi) + sp.diff(self.V, qi)
-                        + sp.diff(self.D, qdi) - self.forces[i])
-        return sp.Matrix(rows)
+        return self._to_func(self._plain_eom)
 
     def mass_matrix(self) -> sp.Matrix:
         r""":math:`\mathbf m(\mathbf q) = \partial^2T/\partial\dot{\mathbf q}^2`."""
         return sp.hessian(self.T, self.qd)
 
-    def _static(self, parameters, inputs):
-        """The equations of motion at rest, with parameters and inputs substituted."""
-        eom = self.equations_of_motion().subs({d: 0 for d in self.qdd})
-        return self._numeric(eom.subs({d: 0 for d in self.qd}), parameters, inputs)
+    def generalized_forces(self) -> GeneralizedForces:
+        r"""The book's decomposition :math:`m\ddot q + h = \phi_p + \phi_m + \phi_f + \phi_d`
+        (Eqs. 1.36 to 1.39); see :class:`GeneralizedForces`."""
+        p = self._plain
+        zero = {sym: 0 for f, (sym, _, kind) in p["w"].items() if kind == "motion"}
+        (T, V, D, P), F = self._plain_energies
+        m = sp.hessian(T, p["v"])
+        acc = sp.Matrix(p["a"])
+        inertial = []
+        for i in range(self.n_dof):
+            dTdv = sp.diff(T, p["v"][i])
+            ddt = self._to_plain(sp.diff(self._to_func(dTdv), self.t)) if dTdv != 0 else 0
+            inertial.append(ddt - sp.diff(T, p["s"][i]))
+        rest = sp.Matrix(inertial) - m * acc  # h plus the inertial part of phi_m
+        gradV = sp.Matrix([sp.diff(V, si) for si in p["s"]])
+        gradD = sp.Matrix([sp.diff(D, vi) for vi in p["v"]])
+        h = rest.subs(zero)
+        phi_p = -gradV.subs(zero)
+        phi_d = -gradD.subs(zero)
+        phi_f = sp.Matrix([sp.diff(P, vi) for vi in p["v"]]) + sp.Matrix(F)
+        phi_m = (-rest - gradV - gradD) - (-h + phi_p + phi_d)
+        f = self._to_func
+        return GeneralizedForces(f(m.subs(zero)), f(h.applyfunc(sp.expand)),
+                                 f(phi_p), f(phi_m.applyfunc(sp.expand)), f(phi_f), f(phi_d))
 
-    def _numeric(self, expr, parameters, inputs):
-        values = dict(parameters or {})
-        values.update(inputs or {})
-        # inputs given as functions of time (u(t)) and their derivatives are replaced
-        out = expr
-        if values:
-            derivs = {k: v for k, v in values.items() if isinstance(k, sp.Derivative)}
-            out = out.subs(sorted(derivs.items(), key=lambda kv: -kv[0].derivative_count))
-            out = out.subs({k: v for k, v in values.items() if not isinstance(k, sp.Derivative)})
-        return out
-
-    def equilibria(self, parameters=None, *, inputs=None, search=(-np.pi, np.pi),
-                   samples=4001):
-        r"""Equilibria of a one-dof model: the roots of the equation of motion at rest.
+    def static_equations(self, parameters=None, *, inputs=None) -> sp.Matrix:
+        r"""The equations of motion at rest (:math:`\dot{\mathbf q} = \ddot{\mathbf q} = 0`),
+        :math:`-\boldsymbol\phi(\mathbf q, 0) = 0` (Eq. 1.46), in the coordinates' symbols.
 
         Parameters
         ----------
         parameters : dict, optional
-            Values of the symbols (sympy symbol -> number) [SI]
+            Values of the symbols [SI]
         inputs : dict, optional
-            Values of inputs and their time derivatives, e.g. ``{u.diff(t, 2): 3.0}`` [SI]
-        search : tuple of float, optional
-            Interval of the coordinate to search [unit of q]
+            Values of the inputs and their derivatives; inputs not given are zero [SI]
+        """
+        return self._to_func(self._static_plain(parameters, inputs))
+
+    def _static_plain(self, parameters, inputs):
+        p = self._plain
+        rest = {x: 0 for x in (*p["v"], *p["a"])}
+        values = self._values(parameters, inputs)
+        for sym, _, _ in p["w"].values():
+            values.setdefault(sym, 0)
+        return self._plain_eom.subs(rest).subs(values)
+
+    # -- equilibria -----------------------------------------------------------------------
+    def equilibria(self, parameters=None, *, inputs=None, search=(-np.pi, np.pi),
+                   samples: int | None = None, method: str = "auto") -> list[Equilibrium]:
+        r"""Equilibrium states: the roots of the equations of motion at rest (Eq. 1.46).
+
+        Parameters
+        ----------
+        parameters : dict, optional
+            Values of the symbols; with symbols left free the symbolic route is taken [SI]
+        inputs : dict, optional
+            Values of the inputs and their derivatives, e.g. ``{"u_ddot": 3.0}``; inputs not
+            given are zero [SI]
+        search : tuple or dict, optional
+            Closed interval searched, for every coordinate or per coordinate name
+            [unit of q]
         samples : int, optional
-            Grid points for bracketing the roots [-]
+            One dof: grid points of the bracketing search (default 4001); n dof: starts
+            per coordinate of the multistart Newton search (default 9) [-]
+        method : {"auto", "symbolic", "numeric"}, optional
+            ``"symbolic"``: ``sympy.solve``, which returns the principal solutions of
+            periodic equations, not their repetitions; ``"numeric"``: a search of the
+            interval; ``"auto"``: symbolic when symbols are left free, numeric otherwise
 
         Returns
         -------
-        list of dict
-            One per root, ``{"q": value, "stiffness": k_E, "stability": ...}``; each root is
-            bracketed by a sign change on the grid and refined by Brent's method (roots of
-            even multiplicity are found as grid minima of |f| and refined likewise).
+        list of Equilibrium
+            Sorted by the coordinates. Each says how it was found (``method``):
+
+            * one dof, numeric: the roots of f' (bracketed on the grid and refined by
+              Brent's method) are added to the grid, which splits the interval into
+              pieces on which f is monotonic unless two roots of f' share a grid cell;
+              every sign change of f on those pieces is refined by Brent's method, and
+              the critical points and ends where |f| is below 1e-10 of its largest value on
+              the grid are roots of even multiplicity or end roots;
+            * n dof, numeric: Newton's method (``scipy.optimize.root``) from a grid of
+              ``samples**n`` starts in the search box, roots outside the box dropped; a
+              root whose basin contains no start can be missed.
+
+        Raises
+        ------
+        ValueError
+            If the equation is identically 0 = 0 (every configuration is an equilibrium:
+            the indifferent case of Ex. 1.9.4 and 1.9.5), or symbols are left free for the
+            numeric search.
         """
-        from scipy import optimize
-
-        if self.n_dof != 1:
-            raise ValueError(f"equilibria searches one-dof models; this one has {self.n_dof} "
-                             "(use linearize at a known equilibrium)")
-        expr = self._static(parameters, inputs)[0]
-        leftover = expr.free_symbols - {self.t}
-        funcs = expr.atoms(sp.core.function.AppliedUndef) - {self.q[0]}
-        if leftover or funcs:
-            raise ValueError(f"parameters left unsubstituted: {sorted(map(str, leftover | funcs))}")
-        x = sp.Symbol("x")
-        f = sp.lambdify(x, expr.subs(self.q[0], x), "numpy")
-        grid = np.linspace(search[0], search[1], int(samples))
-        vals = np.asarray(f(grid), dtype=float) * np.ones_like(grid)
-        roots = []
-        for i in range(grid.size - 1):
-            a, b = vals[i], vals[i + 1]
-            if a == 0:
-                roots.append(grid[i])
-            elif a * b < 0:
-                roots.append(optimize.brentq(f, grid[i], grid[i + 1], xtol=1e-14))
-        out = []
-        for r in roots:
-            lin = self.linearize({self.q[0]: r}, parameters, inputs=inputs)
-            out.append({"q": float(r), "stiffness": float(lin.stiffness[0, 0]),
-                        "stability": lin.stability})
-        return out
-
-    def _energy_route_applies(self, inputs):
-        """True when the energies have no explicit time dependence (no inputs in them)."""
-        if inputs:
-            return False
-        syms = sp.symbols(f"_s0:{2 * self.n_dof}")
-        swap = dict(zip(self.qd, syms[self.n_dof:], strict=True))
-        coords = dict(zip(self.q, syms[:self.n_dof], strict=True))
-        for e in (self.T, self.V, self.D):
-            plain = e.subs(swap).subs(coords)
-            if self.t in plain.free_symbols or plain.atoms(sp.core.function.AppliedUndef):
-                return False
-        return True
-
-    def _linearize_equations(self, equilibrium, parameters, inputs):
-        """M, C, K as the Jacobian of the full equations of motion at rest."""
-        eom = self.equations_of_motion()
-        xs = sp.symbols(f"_q0:{self.n_dof}")
-        vs = sp.symbols(f"_v0:{self.n_dof}")
-        acc = sp.symbols(f"_a0:{self.n_dof}")
-        f = (eom.subs(dict(zip(self.qdd, acc, strict=True)))  # second derivatives first
-             .subs(dict(zip(self.qd, vs, strict=True)))
-             .subs(dict(zip(self.q, xs, strict=True))))
-        at = {**{v: 0 for v in vs}, **{a: 0 for a in acc}}
-        for qi, val in dict(equilibrium).items():
-            at[xs[self.q.index(qi)]] = val
-        whole = self._numeric(f, parameters, inputs)
-        left = (whole.free_symbols - {self.t} - set(xs) - set(vs) - set(acc)
-                | whole.atoms(sp.core.function.AppliedUndef))
+        if method not in ("auto", "symbolic", "numeric"):
+            raise ValueError(f"method must be 'auto', 'symbolic' or 'numeric'; got {method!r}")
+        f = self._static_plain(parameters, inputs)
+        p = self._plain
+        if all(sp.expand(fi) == 0 for fi in f):
+            raise ValueError("the equilibrium equation is identically 0 = 0: every "
+                             "configuration is an equilibrium (indifferent equilibrium, "
+                             "Sect. 1.9), and any constant rate too when L does not depend on "
+                             "the coordinates")
+        left = set().union(*(fi.free_symbols for fi in f)) - set(p["s"])
+        if self.t in left:
+            raise ValueError("the static equations depend on time explicitly; give the inputs' "
+                             "values with inputs=")
+        if method == "symbolic" or (method == "auto" and left):
+            return self._equilibria_symbolic(f, parameters, inputs, left)
         if left:
             raise ValueError(f"parameters left unsubstituted: {sorted(map(str, left))}")
+        boxes = self._boxes(search)
+        if self.n_dof == 1:
+            roots, how = self._roots_one_dof(f[0], boxes[0], samples or 4001)
+        else:
+            roots, how = self._roots_newton(f, boxes, samples or 9)
+        out = []
+        for r in roots:
+            eq = dict(zip(self.q, r, strict=True))
+            lin = self.linearize(eq, parameters, inputs=inputs, check=False)
+            out.append(Equilibrium(dict(zip(self.coordinate_names, map(float, r), strict=True)),
+                                   lin.stiffness, lin.stability, how))
+        return out
 
-        def jac(vars_):
-            return np.array([[float(sp.diff(fi, v).subs(at)) for v in vars_] for fi in whole])
+    def _boxes(self, search):
+        if isinstance(search, dict):
+            got = {self.coordinate_names[self.q.index(k)] if not isinstance(k, str) else k: v
+                   for k, v in search.items()}
+            missing = [nm for nm in self.coordinate_names if nm not in got]
+            if missing:
+                raise ValueError(f"search must give an interval for every coordinate; missing "
+                                 f"{missing}")
+            boxes = [got[nm] for nm in self.coordinate_names]
+        else:
+            boxes = [search] * self.n_dof
+        out = []
+        for b in boxes:
+            lo, hi = (float(x) for x in b)
+            if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+                raise ValueError(f"search must be a finite interval (lo, hi) with lo < hi; "
+                                 f"got {b!r}")
+            out.append((lo, hi))
+        return out
 
-        return jac(acc), jac(vs), jac(xs)
+    def _roots_one_dof(self, expr, box, samples):
+        from scipy import optimize
 
-    def _linearize_energies(self, equilibrium, parameters):
+        s = self._plain["s"][0]
+        f = sp.lambdify(s, expr, "numpy")
+        df = sp.lambdify(s, sp.diff(expr, s), "numpy")
+        grid = np.linspace(box[0], box[1], int(samples))
+
+        def on(fun, x):
+            return np.asarray(fun(x), dtype=float) * np.ones_like(x)
+
+        def brackets(fun, x):
+            y = on(fun, x)
+            found = [x[i] for i in np.flatnonzero(y == 0)]
+            for i in np.flatnonzero(y[:-1] * y[1:] < 0):
+                found.append(optimize.brentq(fun, x[i], x[i + 1], xtol=1e-15, rtol=1e-15))
+            return found
+
+        crit = brackets(df, grid)
+        pts = np.unique(np.concatenate([grid, crit]))
+        y = on(f, pts)
+        scale = float(np.max(np.abs(y))) or 1.0
+        roots = brackets(f, pts)
+        for x in [*crit, pts[0], pts[-1]]:
+            if abs(float(f(x))) <= 1e-10 * scale:
+                roots.append(x)
+        roots = sorted(roots)
+        tol = 1e-10 * (box[1] - box[0])
+        uniq = [r for i, r in enumerate(roots) if i == 0 or r - roots[i - 1] > tol]
+        how = (f"numeric: sign changes of f on a {int(samples)}-point grid with the "
+               f"{len(crit)} roots of f' added (Rolle), refined by Brent's method")
+        return [[r] for r in uniq], how
+
+    def _roots_newton(self, f, boxes, samples):
+        from scipy import optimize
+
+        p = self._plain
+        fun = sp.lambdify([p["s"]], list(f), "numpy")
+        jac = sp.lambdify([p["s"]], f.jacobian(p["s"]).tolist(), "numpy")
+        axes = [np.linspace(lo, hi, samples) for lo, hi in boxes]
+        starts = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, self.n_dof)
+        lo = np.array([b[0] for b in boxes])
+        hi = np.array([b[1] for b in boxes])
+        size = float(np.max(hi - lo))
+        found = []
+        for x0 in starts:
+            sol = optimize.root(lambda x: np.asarray(fun(x), float),
+                                x0, jac=lambda x: np.asarray(jac(x), float), tol=1e-14)
+            x = sol.x
+            if not (sol.success and np.all(x >= lo - 1e-12) and np.all(x <= hi + 1e-12)):
+                continue
+            if all(np.max(np.abs(x - y)) > 1e-8 * size for y in found):
+                found.append(x)
+        found.sort(key=tuple)
+        how = (f"numeric: Newton's method from {samples}^{self.n_dof} = {len(starts)} starts "
+               "on a grid over the search box; a root whose basin holds no start can be missed")
+        return [list(x) for x in found], how
+
+    def _equilibria_symbolic(self, f, parameters, inputs, left):
+        p = self._plain
+        try:
+            sols = sp.solve(list(f), p["s"], dict=True)
+        except NotImplementedError as exc:
+            raise ValueError(f"sympy cannot solve the equilibrium equations {list(f)}; give "
+                             "numeric parameters for the numeric search") from exc
+        out = []
+        for sol in sols:
+            if any(si not in sol for si in p["s"]):
+                continue
+            coords = {nm: sol[si] for nm, si in zip(self.coordinate_names, p["s"], strict=True)}
+            K = self._plain_eom.jacobian(p["s"]).subs({x: 0 for x in (*p["v"], *p["a"])})
+            K = self._to_func(K.subs(self._values(parameters, inputs)).subs(
+                {sym: 0 for sym, _, _ in p["w"].values()}).subs(sol))
+            stability = None
+            if not left:
+                eq = dict(zip(self.q, (float(sol[si]) for si in p["s"]), strict=True))
+                stability = self.linearize(eq, parameters, inputs=inputs, check=False).stability
+            out.append(Equilibrium(coords, K, stability,
+                                   "symbolic: sympy.solve (principal solutions only)"))
+        return out
+
+    # -- linearization -------------------------------------------------------------------
+    def _energy_route_applies(self):
+        """True when T, V and Delta have no inputs and no explicit time."""
+        return not (self.motion_inputs
+                    or any(self.t in e.free_symbols for e in self._plain_energies[0][:3]))
+
+    def _channels(self, expr_matrix):
+        """Input channels (symbol, name, kind) that appear in the given plain expressions."""
+        free = set().union(*(e.free_symbols for e in expr_matrix))
+        return [val for val in self._plain["w"].values() if val[0] in free]
+
+    def _at(self, equilibrium, parameters, inputs):
+        p = self._plain
+        if isinstance(equilibrium, dict):
+            eq = self._values(equilibrium)
+        else:
+            raise ValueError(f"equilibrium must be a dict coordinate -> value; got "
+                             f"{equilibrium!r}")
+        for k in eq:
+            if k not in p["s"]:
+                raise ValueError(f"equilibrium names {self._to_func(k)}, not one of the "
+                                 f"coordinates {self.q}")
+        if len(eq) != self.n_dof:
+            raise ValueError(f"equilibrium must give every coordinate {self.q}; got "
+                             f"{[str(self._to_func(k)) for k in eq]}")
+        values = self._values(parameters, inputs)
+        return eq, values
+
+    def _check_numeric(self, *mats):
+        p = self._plain
+        left = set().union(*(e.free_symbols for m in mats for e in m))
+        left -= {*p["s"], *p["v"], *p["a"]}
+        if left:
+            names = sorted(str(self._to_func(x)) for x in left)
+            raise ValueError(f"parameters left unsubstituted: {names}")
+
+    def _linearize_equations(self, eq, values):
+        p = self._plain
+        chans = self._channels(self._plain_eom)
+        op = {sym: values.get(sym, 0) for sym, _, _ in p["w"].values()}
+        params = {k: v for k, v in values.items() if k not in op}
+        f = self._plain_eom.subs(params)
+        jac_in = [sp.diff(f, c[0]).subs(op) for c in chans]
+        f = f.subs(op)
+        self._check_numeric(f, *jac_in)
+        rest = {**{x: 0 for x in (*p["v"], *p["a"])}, **eq}
+
+        def num(m):
+            return np.array(m.subs(rest), dtype=float).reshape(m.shape)
+
+        M, C, K = (num(f.jacobian(x)) for x in (p["a"], p["v"], p["s"]))
+        E = (np.column_stack([-num(j)[:, 0] for j in jac_in]) if jac_in
+             else np.zeros((self.n_dof, 0)))
+        residual = self._residual(f.subs({x: 0 for x in (*p["v"], *p["a"])}), eq)
+        return M, C, K, E, chans, residual
+
+    def _residual(self, static, eq):
+        """The static equations at the point: (values, sums of their terms' magnitudes)."""
+        vals, scales = [], []
+        for fi in static:
+            terms = [complex(term.subs(eq)) for term in sp.Add.make_args(fi)]
+            vals.append(abs(sum(terms)))
+            scales.append(sum(abs(x) for x in terms))
+        return np.array(vals), np.array(scales)
+
+    def _not_equilibrium(self, residual, K, eq):
+        """None if the point is an equilibrium, else the relative size of the residual.
+
+        It is when every static equation vanishes to 1e-6 of the sum of its terms'
+        magnitudes, or when the Newton step K^+ f that would reach a root is below 1e-9 of
+        max(1, |q|) (which accepts the rounding of sin(pi) and the like).
+        """
+        vals, scales = residual
+        rel = np.divide(vals, scales, out=np.zeros_like(vals), where=scales > 0)
+        if np.all(rel <= _RESIDUAL_TOL):
+            return None
+        q = np.array([float(eq[si]) for si in self._plain["s"]])
+        step = np.linalg.pinv(K) @ vals
+        if np.all(np.abs(step) <= 1e-9 * np.maximum(1.0, np.abs(q))):
+            return None
+        return float(np.max(rel))
+
+    def _linearize_energies(self, eq, values):
         """M, C, K as second derivatives of the energies at the equilibrium (fast path).
 
         With T = T2 + T1 + T0 (quadratic, linear and free of the rates), at rest:
@@ -318,36 +799,39 @@ class LagrangeModel:
         on polynomials with numeric coefficients.
         """
         n = self.n_dof
-        s_ = sp.symbols(f"_s0:{n}")
-        v_ = sp.symbols(f"_v0:{n}")
-        values = {k: v for k, v in dict(parameters or {}).items()}
-        at = {s_[self.q.index(k)]: v for k, v in dict(equilibrium).items()}
+        p = self._plain
+        s_, v_ = p["s"], p["v"]
         zero_v = {v: 0 for v in v_}
+        params = {k: v for k, v in values.items() if k not in {c[0] for c in p["w"].values()}}
+        inputs = {k: v for k, v in values.items() if k not in params}
 
         def plain(e):  # rates -> v, coordinates -> s, parameters -> numbers
-            e = e.subs(dict(zip(self.qd, v_, strict=True))).subs(dict(zip(self.q, s_, strict=True)))
-            return e.subs(values) if values else e
+            return e.subs(params) if params else e
 
-        T, V, D = plain(self.T), plain(self.V), plain(self.D)
-        phi = [plain(f) for f in self.forces]
-        left = set().union(*(e.free_symbols for e in (T, V, D, *phi))) - set(s_) - set(v_)
-        if left:
-            raise ValueError(f"parameters left unsubstituted: {sorted(map(str, left))}")
-        Tq, Dq = T.subs(at), D.subs(at)  # numeric polynomials in the rates
+        (T, V, D, P), F = self._plain_energies
+        T, V, D, P = plain(T), plain(V), plain(D), plain(P)
+        phi_sym = [sp.diff(P, v) + plain(fi) for v, fi in zip(v_, F, strict=True)]
+        chans = self._channels(sp.Matrix(phi_sym))
+        op = {sym: inputs.get(sym, 0) for sym, _, _ in p["w"].values()}
+        phi = [f.subs(op) for f in phi_sym]
+        self._check_numeric([T, V, D, *phi])
+        Tq, Dq = T.subs(eq), D.subs(eq)  # numeric polynomials in the rates
         T0 = T.subs(zero_v)
         a = [sp.diff(T, v).subs(zero_v) for v in v_]  # T1 = a(q).v
         W = V - T0
 
         def num(e):
-            return float(e.subs(zero_v).subs(at))
+            return float(e.subs(zero_v).subs(eq))
 
         def quadratic_form(e):  # Hessian in the rates of a numeric polynomial, via its terms
+            if e == 0:
+                return np.zeros((n, n))
             poly = sp.Poly(sp.expand(e), *v_)
             H = np.zeros((n, n))
             for powers, coef in poly.terms():
                 if sum(powers) != 2:
                     continue
-                idx = [i for i, p in enumerate(powers) for _ in range(p)]
+                idx = [i for i, pw in enumerate(powers) for _ in range(pw)]
                 i, j = idx
                 if i == j:
                     H[i, i] += 2.0 * float(coef)
@@ -362,57 +846,219 @@ class LagrangeModel:
               for j in range(n)] for i in range(n)])
         K = np.array([[num(sp.diff(W, s_[i], s_[j]) - sp.diff(phi[i], s_[j]))
                        for j in range(n)] for i in range(n)])
-        return M, C, K
+        E = np.array([[num(sp.diff(phi_sym[i], c[0]).subs(op)) for c in chans]
+                      for i in range(n)]).reshape(n, len(chans))
+        static = sp.Matrix([sp.diff(W, s_[i]) - phi[i] for i in range(n)]).subs(zero_v)
+        return M, C, K, E, chans, self._residual(static, eq)
 
-    def linearize(self, equilibrium, parameters=None, *, inputs=None,
-                  method: str = "auto") -> LinearModel:
+    def linearize(self, equilibrium, parameters=None, *, inputs=None, method: str = "auto",
+                  check: bool = True) -> LinearModel:
         r"""Linear model about an equilibrium (Eqs. 1.47 to 1.53).
 
         Parameters
         ----------
         equilibrium : dict
-            Coordinate -> value at the equilibrium [unit of q]
+            Coordinate (or its name) -> value at the equilibrium [unit of q]
         parameters : dict, optional
-            Values of the symbols [SI]
+            Values of the symbols, by symbol or name [SI]
         inputs : dict, optional
-            Values of the inputs and their derivatives at the equilibrium [SI]
+            Values of the inputs and their derivatives at the equilibrium; inputs not given
+            are zero [SI]
         method : {"auto", "energies", "equations"}, optional
             ``"energies"``: second derivatives of T, V and Δ at the equilibrium, the fast
-            path (energies without explicit time dependence); ``"equations"``: the Jacobian
-            of the full equations of motion; ``"auto"``: the first when it applies
+            path (T, V and Δ free of inputs and of explicit time); ``"equations"``: the
+            Jacobian of the full equations of motion; ``"auto"``: the first when it applies
+        check : bool, optional
+            Check that the point is an equilibrium: the static equations must vanish to
+            1e-6 of the sum of their terms' magnitudes, or the Newton step to a root be
+            below 1e-9 of max(1, |q|) [-]
 
         Returns
         -------
         LinearModel
             :math:`\mathbf M = \partial\mathbf f/\partial\ddot{\mathbf q}`,
             :math:`\mathbf C = \partial\mathbf f/\partial\dot{\mathbf q}`,
-            :math:`\mathbf K = \partial\mathbf f/\partial\mathbf q` at rest at the equilibrium
-            (Eqs. 1.49 to 1.53; :math:`c_E = -\partial\phi/\partial\dot q`,
+            :math:`\mathbf K = \partial\mathbf f/\partial\mathbf q` at rest at the equilibrium,
+            and the input matrix :math:`\partial\boldsymbol\phi/\partial\mathbf w` (Eqs. 1.49
+            to 1.53; :math:`c_E = -\partial\phi/\partial\dot q`,
             :math:`k_E = -\partial\phi/\partial q` with the book's signs).
 
         Raises
         ------
         ValueError
-            If symbols are left unsubstituted, or the mass matrix is not positive definite.
+            If symbols are left unsubstituted, the point is not an equilibrium, or the mass
+            matrix is neither positive definite nor zero (a first-order model).
         """
         if method not in ("auto", "energies", "equations"):
             raise ValueError(f"method must be 'auto', 'energies' or 'equations'; got {method!r}")
-        applies = self._energy_route_applies(inputs)
+        applies = self._energy_route_applies()
         if method == "energies" and not applies:
-            raise ValueError("the energies route needs energies without inputs or explicit time "
-                             "dependence; use method='equations'")
-        for qi in dict(equilibrium):
-            if qi not in self.q:
-                raise ValueError(f"equilibrium names {qi}, not one of the coordinates {self.q}")
-        if len(dict(equilibrium)) != self.n_dof:
-            raise ValueError(f"equilibrium must give every coordinate {self.q}; got "
-                             f"{list(dict(equilibrium))}")
+            raise ValueError("the energies route needs T, V and Delta without inputs or explicit "
+                             "time dependence; use method='equations'")
+        eq, values = self._at(equilibrium, parameters, inputs)
         if applies and method != "equations":
-            M, C, K = self._linearize_energies(equilibrium, parameters)
+            M, C, K, E, chans, residual = self._linearize_energies(eq, values)
         else:
-            M, C, K = self._linearize_equations(equilibrium, parameters, inputs)
+            M, C, K, E, chans, residual = self._linearize_equations(eq, values)
+        off = self._not_equilibrium(residual, K, eq) if check else None
+        if off is not None:
+            raise ValueError(f"the point {self._describe(eq)} is not an equilibrium: the static "
+                             f"equations leave {off:.2g} of their terms' size (use "
+                             "equilibria() to find the roots, or check=False)")
         sym = 0.5 * (M + M.T)
-        if np.any(np.linalg.eigvalsh(sym) <= 0):
+        if np.any(M) and np.any(np.linalg.eigvalsh(sym) <= 0):
             raise ValueError(f"the mass matrix at the equilibrium is not positive definite: "
                              f"{M.tolist()}")
-        return LinearModel(M, C, K, {str(k): float(v) for k, v in dict(equilibrium).items()})
+        if not np.any(M) and (C.shape != (self.n_dof,) * 2 or abs(np.linalg.det(C)) == 0):
+            raise ValueError(f"a first-order model (zero mass) needs an invertible damping "
+                             f"matrix; got {C.tolist()}")
+        return LinearModel(M, C, K, self._describe(eq), E, tuple(c[1] for c in chans),
+                           tuple(c[2] for c in chans), self.coordinate_names)
+
+    def _describe(self, eq):
+        return {nm: float(eq[si]) for nm, si in zip(self.coordinate_names, self._plain["s"],
+                                                     strict=True)}
+
+    def symbolic_linearization(self, equilibrium, parameters=None, *, inputs=None) -> dict:
+        r"""M, C, K and the input matrix about an equilibrium, as sympy matrices.
+
+        Parameters
+        ----------
+        equilibrium : dict
+            Coordinate (or name) -> value or expression of the parameters [unit of q]
+        parameters : dict, optional
+            Values for some of the symbols [SI]
+        inputs : dict, optional
+            Values or expressions of the inputs at the equilibrium; zero if not given [SI]
+
+        Returns
+        -------
+        dict
+            ``mass``, ``damping``, ``stiffness``, ``input_matrix`` (sympy matrices) and
+            ``input_names``.
+        """
+        p = self._plain
+        eq, values = self._at(equilibrium, parameters, inputs)
+        chans = self._channels(self._plain_eom)
+        f = self._plain_eom
+        rest = {x: 0 for x in (*p["v"], *p["a"])}
+        op = {sym: values.get(sym, 0) for sym, _, _ in p["w"].values()}
+        params = {k: v for k, v in values.items() if k not in op}
+
+        def at(m):
+            return self._to_func(m.subs(rest).subs(params).subs(op).subs(eq))
+
+        B = (sp.Matrix.hstack(*[-sp.diff(f, c[0]) for c in chans]) if chans
+             else sp.zeros(self.n_dof, 0))
+        return {"mass": at(f.jacobian(p["a"])), "damping": at(f.jacobian(p["v"])),
+                "stiffness": at(f.jacobian(p["s"])), "input_matrix": at(B),
+                "input_names": tuple(c[1] for c in chans)}
+
+    def linearizer(self, equilibrium, *, inputs=None):
+        r"""A compiled function of the parameters that returns the linear models of a sweep.
+
+        The symbolic M, C, K and input matrix about the equilibrium are lambdified once
+        (numpy); calling the result with parameter values (scalars or arrays, broadcast
+        together) evaluates every point of the sweep at once.
+
+        Parameters
+        ----------
+        equilibrium : dict
+            Coordinate (or name) -> value, or expression of symbols (which become arguments
+            of the sweep) [unit of q]
+        inputs : dict, optional
+            Inputs at the equilibrium, values or expressions; zero if not given [SI]
+
+        Returns
+        -------
+        callable
+            ``sweep(**values) -> LinearSweep``, keyword arguments named after the symbols;
+            its ``arguments`` attribute lists them.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> from sympy.physics.mechanics import dynamicsymbols
+        >>> th, t = dynamicsymbols("theta"), dynamicsymbols._t
+        >>> m, l, g = sp.symbols("m l g", positive=True)
+        >>> pend = LagrangeModel([th], m * l**2 * th.diff(t)**2 / 2, -m * g * l * sp.cos(th))
+        >>> sweep = pend.linearizer({"theta": 0})
+        >>> sweep.arguments
+        ('g', 'l', 'm')
+        >>> sweep(m=1.0, g=9.81, l=[1.0, 4.0]).natural_frequency
+        array([3.13209195, 1.56604598])
+        """
+        lin = self.symbolic_linearization(equilibrium, inputs=inputs)
+        mats = [lin["mass"], lin["damping"], lin["stiffness"], lin["input_matrix"]]
+        free = set().union(*(e.free_symbols for m in mats for e in m)) - {self.t}
+        args = tuple(sorted(free, key=str))
+        names = tuple(str(a) for a in args)
+        if len(set(names)) != len(names):
+            raise ValueError(f"two symbols share a name among {list(names)}")
+        fun = sp.lambdify(args, [m.tolist() for m in mats], "numpy")
+        n, nin = self.n_dof, len(lin["input_names"])
+
+        def sweep(**values):
+            missing = [nm for nm in names if nm not in values]
+            extra = [nm for nm in values if nm not in names]
+            if missing or extra:
+                raise ValueError(f"the sweep takes the arguments {list(names)}; missing "
+                                 f"{missing}, unknown {extra}")
+            arrays = [np.asarray(values[nm], dtype=float) for nm in names]
+            shape = np.broadcast_shapes(*(a.shape for a in arrays))
+            res = fun(*arrays)
+            out = []
+            for rows, cols in zip(res, (n, n, n, nin), strict=True):
+                arr = np.empty(shape + (n, cols))
+                for i in range(n):
+                    for j in range(cols):
+                        arr[..., i, j] = np.broadcast_to(np.asarray(rows[i][j], float), shape)
+                out.append(arr)
+            return LinearSweep(*out, lin["input_names"])
+
+        sweep.arguments = names
+        return sweep
+
+    # -- python-control -----------------------------------------------------------------
+    def nonlinear_system(self, parameters=None, *, name: str | None = None):
+        r"""The nonlinear model as a python-control ``NonlinearIOSystem``.
+
+        States are the coordinates and their rates (``theta``, ``theta_dot``), inputs the
+        input channels of the equations (``tau``, ``u``, ``u_dot``, ``u_ddot``: each derivative
+        of a motion input is its own input), outputs the coordinates. The accelerations
+        come from :math:`\mathbf m(\mathbf q)\ddot{\mathbf q} = -\mathbf f(\mathbf q,
+        \dot{\mathbf q}, \mathbf w, t)|_{\ddot{\mathbf q}=0}`.
+
+        Parameters
+        ----------
+        parameters : dict, optional
+            Values of all the symbols [SI]
+        name : str, optional
+            System name [-]
+        """
+        import control as ct
+
+        p = self._plain
+        values = self._values(parameters)
+        f = self._plain_eom.subs(values)
+        chans = self._channels(self._plain_eom)
+        self._check_numeric(f.subs({c[0]: 0 for c in chans}).subs({self.t: 0}))
+        M = f.jacobian(p["a"])
+        if not any(M):
+            raise ValueError("nonlinear_system needs a mass matrix; this is a first-order model")
+        f0 = f.subs({x: 0 for x in p["a"]})
+        args = [self.t, p["s"], p["v"], [c[0] for c in chans]]
+        Mf = sp.lambdify(args, M.tolist(), "numpy")
+        ff = sp.lambdify(args, list(f0), "numpy")
+        n = self.n_dof
+
+        def update(t, x, u, params):
+            a = (t, x[:n], x[n:], np.atleast_1d(u)[:len(chans)])
+            acc = np.linalg.solve(np.array(Mf(*a), dtype=float),
+                                  -np.array(ff(*a), dtype=float))
+            return np.concatenate([x[n:], acc])
+
+        names = list(self.coordinate_names)
+        return ct.nlsys(update, lambda t, x, u, params: x[:n],
+                        states=names + [nm + "_dot" for nm in names],
+                        inputs=[c[1] for c in chans] or ["none"], outputs=names, name=name)

@@ -33,8 +33,8 @@ def test_pendulum_equation_and_linear_models():
     up = model.linearize({th: np.pi}, par)
     assert up.stability == "unstable"
     eq = model.equilibria(par, search=(-1.0, 4.0))
-    assert [round(e["q"], 12) for e in eq] == [0.0, round(np.pi, 12)]
-    assert [e["stability"] for e in eq] == ["asymptotically stable", "unstable"]
+    assert [round(e["theta"], 12) for e in eq] == [0.0, round(np.pi, 12)]
+    assert [e.stability for e in eq] == ["asymptotically stable", "unstable"]
 
 
 def test_overhead_crane_example_1_9_1_and_1_10_1():
@@ -51,13 +51,13 @@ def test_overhead_crane_example_1_9_1_and_1_10_1():
                              (9.81, 45.0, 4.561815)]:
         par = {m: 1.0, ell: 1.0, g: 9.81}
         eq = crane.equilibria(par, inputs={u.diff(t, 2): a}, search=(-1.5, 4.5))
-        down = [e for e in eq if abs(e["q"]) < np.pi / 2]
+        down = [e for e in eq if abs(e["theta"]) < np.pi / 2]
         assert len(eq) == 2 and len(down) == 1
-        assert np.degrees(down[0]["q"]) == pytest.approx(theta_deg, abs=5e-5)
-        assert down[0]["stability"] == "marginally stable"
-        up = [e for e in eq if abs(e["q"]) >= np.pi / 2]
-        assert up[0]["stability"] == "unstable"
-        lin = crane.linearize({th: down[0]["q"]}, par, inputs={u.diff(t, 2): a})
+        assert np.degrees(down[0]["theta"]) == pytest.approx(theta_deg, abs=5e-5)
+        assert down[0].stability == "marginally stable"
+        up = [e for e in eq if abs(e["theta"]) >= np.pi / 2]
+        assert up[0].stability == "unstable"
+        lin = crane.linearize({th: down[0]["theta"]}, par, inputs={u.diff(t, 2): a})
         assert np.sqrt(lin.stiffness[0, 0] / lin.mass[0, 0]) == pytest.approx(wn, abs=5e-7)
 
 
@@ -110,7 +110,8 @@ def test_bad_input():
     with pytest.raises(ValueError, match=r"coordinates must be functions of time"):
         LagrangeModel([sp.Symbol("x")], sp.Symbol("x") ** 2)
     x = dynamicsymbols("x")
-    with pytest.raises(ValueError, match=r"kinetic must depend on the coordinates' rates"):
+    with pytest.raises(ValueError, match=r"kinetic \(or, for a first-order model, dissipation\) must depend on the "
+                                         r"coordinates' rates"):
         LagrangeModel([x], sp.Integer(3), x**2)
     with pytest.raises(ValueError, match=r"mass matrix at the equilibrium is not positive "
                                          r"definite"):
@@ -132,8 +133,8 @@ def test_energy_route_equals_equation_route():
     model = LagrangeModel([q1, q2], T, V, D, forces=[0.3 * q2 - 0.1 * q1.diff(t), 0])
     par = {m: 1.2, k: 5.0, c: 0.4, w: 0.7, g: 9.81}
     for eq in ({q1: 0.0, q2: 0.0}, {q1: 0.2, q2: -0.1}):
-        fast = model.linearize(eq, par, method="energies")
-        full = model.linearize(eq, par, method="equations")
+        fast = model.linearize(eq, par, method="energies", check=False)
+        full = model.linearize(eq, par, method="equations", check=False)
         np.testing.assert_allclose(fast.mass, full.mass, rtol=1e-13, atol=1e-14)
         np.testing.assert_allclose(fast.damping, full.damping, rtol=1e-13, atol=1e-14)
         np.testing.assert_allclose(fast.stiffness, full.stiffness, rtol=1e-13, atol=1e-14)
@@ -141,5 +142,5 @@ def test_energy_route_equals_equation_route():
     th, u = dynamicsymbols("theta u")
     crane = LagrangeModel([th], u.diff(t) * th.diff(t) * sp.cos(th) + th.diff(t) ** 2,
                           -sp.cos(th))
-    with pytest.raises(ValueError, match=r"the energies route needs energies without inputs"):
+    with pytest.raises(ValueError, match=r"the energies route needs T, V and Delta without inputs"):
         crane.linearize({th: 0.0}, method="energies")
