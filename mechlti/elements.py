@@ -19,6 +19,7 @@ __all__ = [
     "circular_shaft_stiffness",
     "belleville_force",
     "belleville_stiffness",
+    "crank_spring_torque",
     "in_series",
     "in_parallel",
     "hysteretic_equivalent_damping",
@@ -213,6 +214,44 @@ def belleville_stiffness(deflection, cone_height, thickness, reference_force):
     r2 = (h / d) ** 2
     out = f0 / h * (r2 * (1.5 * xi * xi - 3.0 * xi + 1.0) + 1.0)
     return _v.finish(np.where(np.abs(out) < 1e-15 * f0 / h, 0.0, out), *args)
+
+
+def crank_spring_torque(angle, stiffness, length):
+    r"""Torque that holds a massless crank against a spring tied to its tip (Ex. 1.5.1).
+
+    The crank (length l) and the spring's anchor are both a distance l from the pivot, and
+    the spring is unloaded at length l. At the crank angle θ the spring is
+    :math:`s = 2l\cos(\theta/2)` long and acts with the arm :math:`l\sin(\theta/2)`, so
+
+    .. math:: \tau = kl^2\sin\frac\theta2\left(2\cos\frac\theta2 - 1\right),
+
+    a nonlinear spring: :math:`kl^2\theta/2` near θ = 0, softening to its peak
+    :math:`0.36901\,kl^2` at 65.07° and back to zero at 120°, where s = l.
+
+    Parameters
+    ----------
+    angle : array_like
+        Crank angle θ [rad]
+    stiffness : array_like
+        Spring stiffness k, > 0 [N/m]
+    length : array_like
+        Crank length l, > 0 [m]
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The torque τ [N·m]
+
+    Examples
+    --------
+    >>> round(crank_spring_torque(np.pi / 4, 1.0, 1.0), 6)
+    0.324423
+    """
+    th = _v.real(angle, "angle")
+    named, (k, ell) = _positives(stiffness=stiffness, length=length)
+    th2, k2, l2 = _v.broadcast(angle=th, stiffness=k, length=ell)
+    half = 0.5 * th2
+    return _v.finish(k2 * l2**2 * np.sin(half) * (2.0 * np.cos(half) - 1.0), th, *named.values())
 
 
 def _elements(values):

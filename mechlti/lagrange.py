@@ -465,8 +465,8 @@ class LagrangeModel:
             s, v = p["s"][i], p["v"][i]
             dTdv = sp.diff(T, v)
             ddt = self._to_plain(sp.diff(self._to_func(dTdv), self.t)) if dTdv != 0 else 0
-            rows.append(ddt - sp.diff(T, s) + sp.diff(V, s) + sp.diff(D, v) - sp.diff(P, v)
-                        - F[i])
+            rows.append(sp.expand(ddt - sp.diff(T, s) + sp.diff(V, s) + sp.diff(D, v)
+                                  - sp.diff(P, v) - F[i]))
         return sp.Matrix(rows)
 
     def equations_of_motion(self) -> sp.Matrix:
@@ -559,12 +559,14 @@ class LagrangeModel:
         list of Equilibrium
             Sorted by the coordinates. Each says how it was found (``method``):
 
-            * one dof, numeric: the roots of f' (bracketed on the grid and refined by
-              Brent's method) are added to the grid, which splits the interval into
-              pieces on which f is monotonic unless two roots of f' share a grid cell;
-              every sign change of f on those pieces is refined by Brent's method, and
-              the critical points and ends where |f| is below 1e-10 of its largest value on
-              the grid are roots of even multiplicity or end roots;
+            * one dof, numeric: the roots of f''' are bracketed on the grid and added
+              to it, then those of f'' on the refined grid, then those of f' (Rolle's
+              theorem: between two roots of a function lies a root of its derivative), so
+              the points split the interval into pieces on which f is monotonic unless
+              f, f', f'' and f''' all have two roots in one grid cell; every sign change
+              of f is refined by Brent's method, and the roots of f' and the ends where
+              |f| is below 1e-13 of its largest value are roots of even multiplicity or
+              end roots;
             * n dof, numeric: Newton's method (``scipy.optimize.root``) from a grid of
               ``samples**n`` starts in the search box, roots outside the box dropped; a
               root whose basin contains no start can be missed.
@@ -626,12 +628,14 @@ class LagrangeModel:
             out.append((lo, hi))
         return out
 
-    def _roots_one_dof(self, expr, box, samples):
+    def _roots_one_dof(self, expr, box, samples, depth=3):
         from scipy import optimize
 
         s = self._plain["s"][0]
-        f = sp.lambdify(s, expr, "numpy")
-        df = sp.lambdify(s, sp.diff(expr, s), "numpy")
+        derivs = [expr]
+        for _ in range(depth):
+            derivs.append(sp.diff(derivs[-1], s))
+        funs = [sp.lambdify(s, d, "numpy") for d in derivs]
         grid = np.linspace(box[0], box[1], int(samples))
 
         def on(fun, x):
@@ -644,19 +648,29 @@ class LagrangeModel:
                 found.append(optimize.brentq(fun, x[i], x[i + 1], xtol=1e-15, rtol=1e-15))
             return found
 
-        crit = brackets(df, grid)
-        pts = np.unique(np.concatenate([grid, crit]))
-        y = on(f, pts)
-        scale = float(np.max(np.abs(y))) or 1.0
+        pts, crit = grid, []
+        for fun in funs[:0:-1]:  # the highest derivative first: each splits the next
+            crit = brackets(fun, pts)
+            pts = np.unique(np.concatenate([pts, crit]))
+        f = funs[0]
+        scale = float(np.max(np.abs(on(f, pts)))) or 1.0
         roots = brackets(f, pts)
-        for x in [*crit, pts[0], pts[-1]]:
-            if abs(float(f(x))) <= 1e-10 * scale:
+        for x in [*crit, pts[0], pts[-1]]:  # tangencies and roots at the ends
+            if abs(float(f(x))) <= 1e-13 * scale:  # within rounding of the largest |f|
                 roots.append(x)
-        roots = sorted(roots)
-        tol = 1e-10 * (box[1] - box[0])
-        uniq = [r for i, r in enumerate(roots) if i == 0 or r - roots[i - 1] > tol]
-        how = (f"numeric: sign changes of f on a {int(samples)}-point grid with the "
-               f"{len(crit)} roots of f' added (Rolle), refined by Brent's method")
+        # rounding makes f change sign several times next to a multiple root: roots with
+        # no more than rounding noise of f between them are one root (the smallest |f|)
+        noise = 1e-13 * scale
+        uniq = []
+        for r in sorted(roots):
+            if uniq and (r - uniq[-1] <= 1e-12 * (box[1] - box[0])
+                         or abs(float(f(0.5 * (r + uniq[-1])))) <= noise):
+                if abs(float(f(r))) < abs(float(f(uniq[-1]))):
+                    uniq[-1] = r
+                continue
+            uniq.append(r)
+        how = (f"numeric: sign changes of f on a {int(samples)}-point grid refined by the roots "
+               "of f''', f'' and f' (Rolle), then Brent's method")
         return [[r] for r in uniq], how
 
     def _roots_newton(self, f, boxes, samples):

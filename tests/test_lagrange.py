@@ -110,8 +110,8 @@ def test_bad_input():
     with pytest.raises(ValueError, match=r"coordinates must be functions of time"):
         LagrangeModel([sp.Symbol("x")], sp.Symbol("x") ** 2)
     x = dynamicsymbols("x")
-    with pytest.raises(ValueError, match=r"kinetic \(or, for a first-order model, dissipation\) must depend on the "
-                                         r"coordinates' rates"):
+    with pytest.raises(ValueError, match=r"kinetic \(or, for a first-order model, "
+                                         r"dissipation\) must depend on the coordinates' rates"):
         LagrangeModel([x], sp.Integer(3), x**2)
     with pytest.raises(ValueError, match=r"mass matrix at the equilibrium is not positive "
                                          r"definite"):
@@ -144,3 +144,68 @@ def test_energy_route_equals_equation_route():
                           -sp.cos(th))
     with pytest.raises(ValueError, match=r"the energies route needs T, V and Delta without inputs"):
         crane.linearize({th: 0.0}, method="energies")
+
+
+def test_symbolic_equilibria_and_their_limits():
+    model, th, (m, ell, g, c) = pendulum()
+    sols = model.equilibria()  # parameters left free: sympy.solve
+    assert sorted(s["theta"] for s in sols) == [0, sp.pi]
+    assert all(s.stability is None for s in sols)
+    assert sp.simplify(sols[0].stiffness[0, 0] - g * ell * m * sp.cos(sols[0]["theta"])) == 0
+    # with numbers and method="symbolic", the roots are exact and classified
+    num = model.equilibria({m: 1, ell: 1, g: 9.81, c: 0.1}, method="symbolic")
+    assert [s.stability for s in sorted(num, key=lambda s: s["theta"])] == [
+        "asymptotically stable", "unstable"]
+    # a transcendental equation sympy cannot solve: the message points to the numeric search
+    k = sp.Symbol("k", positive=True)
+    spring = LagrangeModel([th], model.T, -model.V + k * th**2 / 2, model.D)  # inverted
+    with pytest.raises(ValueError, match=r"sympy cannot solve the equilibrium equations .*; "
+                                         r"give numeric parameters for the numeric search"):
+        spring.equilibria()
+    eq = spring.equilibria({m: 1, ell: 1, g: 9.81, c: 0.1, k: 5.0}, search=(-3, 3))
+    # k theta - m g l sin(theta) = 0 with k < m g l: theta = 0 (unstable) and two leaning
+    # equilibria (stable)
+    assert len(eq) == 3 and eq[1]["theta"] == 0.0
+    assert [e.stability for e in eq] == ["asymptotically stable", "unstable",
+                                         "asymptotically stable"]
+    for e in (eq[0], eq[2]):
+        x = e["theta"]
+        assert abs(5 * x - 9.81 * np.sin(x)) < 1e-13 and abs(x) > 1
+
+
+def test_numeric_search_finds_close_and_double_roots():
+    # f = (x - 1)^2 (x - 1 - 1e-3)(x + 2): a double root and a third root 1e-3 away, in one
+    # cell of a 101-point grid; the roots of the first three derivatives separate them
+    x = dynamicsymbols("x")
+    k = sp.Rational(1, 10**3)
+    W = sp.integrate(((sp.Symbol("s") - 1) ** 2 * (sp.Symbol("s") - 1 - k)
+                      * (sp.Symbol("s") + 2)), sp.Symbol("s")).subs(sp.Symbol("s"), x)
+    model = LagrangeModel([x], x.diff(t) ** 2 / 2, W)
+    eq = model.equilibria(search=(-3.0, 3.0), samples=101)
+    vals = [e["x"] for e in eq]
+    assert len(vals) == 3, vals
+    # f'(1.001) = 3e-6 and f is evaluated to ~1e-15: the root is good to ~3e-10
+    np.testing.assert_allclose(vals, [-2.0, 1.0, 1.001], rtol=0, atol=1e-9)
+    # with f' alone (depth 1) the pair in one cell is missed: the refinement matters
+    one, _ = model._roots_one_dof(model._static_plain(None, None)[0], (-3.0, 3.0), 101, depth=1)
+    assert len(one) < 3
+    assert "Rolle" in eq[0].method
+
+
+def test_two_dof_equilibria_by_multistart_newton():
+    # a double pendulum hanging and standing: four equilibria (0/pi each) in the box
+    q1, q2 = dynamicsymbols("q1 q2")
+    x1, y1 = sp.sin(q1), -sp.cos(q1)
+    x2, y2 = x1 + sp.sin(q2), y1 - sp.cos(q2)
+    T = (x1.diff(t) ** 2 + y1.diff(t) ** 2 + x2.diff(t) ** 2 + y2.diff(t) ** 2) / 2
+    V = 9.81 * (y1 + y2)
+    model = LagrangeModel([q1, q2], T, V)
+    eq = model.equilibria(search=(-0.5, 3.5), samples=7)
+    got = sorted((round(e["q1"], 9), round(e["q2"], 9)) for e in eq)
+    pi = round(np.pi, 9)
+    assert got == [(0.0, 0.0), (0.0, pi), (pi, 0.0), (pi, pi)]
+    assert [e.stability for e in eq].count("marginally stable") == 1
+    assert "Newton" in eq[0].method
+    with pytest.raises(ValueError, match=r"search must give an interval for every coordinate; "
+                                         r"missing \['q2'\]"):
+        model.equilibria(search={"q1": (0, 1)})
