@@ -209,3 +209,67 @@ def test_two_dof_equilibria_by_multistart_newton():
     with pytest.raises(ValueError, match=r"search must give an interval for every coordinate; "
                                          r"missing \['q2'\]"):
         model.equilibria(search={"q1": (0, 1)})
+
+
+def test_bad_input_of_the_modeling_api():
+    model, th, (m, ell, g, c) = pendulum()
+    par = {"m": 1.0, "l": 1.0, "g": 9.81, "c": 0.1}
+    y = dynamicsymbols("y")
+    with pytest.raises(ValueError, match=r"the energies do not depend on the coordinate "
+                                         r"theta\(t\): T, V, Delta, Pi and the forces"):
+        LagrangeModel([th, y], y.diff(t) ** 2, y**2)
+    with pytest.raises(ValueError, match=r"coordinates must be distinct"):
+        LagrangeModel([th, th], th.diff(t) ** 2)
+    with pytest.raises(ValueError, match=r"'mass' names no coordinate, input or parameter of "
+                                         r"the model; they are \['theta'\], \[\] and "
+                                         r"\['c', 'g', 'l', 'm'\]"):
+        model.linearize({"theta": 0.0}, {"mass": 1.0})
+    with pytest.raises(ValueError, match=r"the point \{'theta': 0.5\} is not an equilibrium: "
+                                         r"the static equations leave 1 of their terms' size"):
+        model.linearize({"theta": 0.5}, par)
+    with pytest.raises(ValueError, match=r"equilibrium must be a dict coordinate -> value; "
+                                         r"got 0.0"):
+        model.linearize(0.0, par)
+    with pytest.raises(ValueError, match=r"method must be 'auto', 'energies' or 'equations'; "
+                                         r"got 'hessian'"):
+        model.linearize({"theta": 0.0}, par, method="hessian")
+    with pytest.raises(ValueError, match=r"method must be 'auto', 'symbolic' or 'numeric'; "
+                                         r"got 'grid'"):
+        model.equilibria(par, method="grid")
+    with pytest.raises(ValueError, match=r"search must be a finite interval \(lo, hi\) with "
+                                         r"lo < hi; got \(1, 0\)"):
+        model.equilibria(par, search=(1, 0))
+    with pytest.raises(ValueError, match=r"parameters left unsubstituted: \['g', 'l'\]"):
+        model.equilibria({"m": 1.0}, method="numeric")  # (c does not enter the statics)
+    sweep = model.linearizer({"theta": 0})
+    with pytest.raises(ValueError, match=r"the sweep takes the arguments \['c', 'g', 'l', "
+                                         r"'m'\]; missing \['c'\], unknown \['k'\]"):
+        sweep(m=1.0, l=1.0, g=9.81, k=2.0)
+    lin = model.linearize({"theta": 0.0}, par)
+    with pytest.raises(ValueError, match=r"inputs must name input channels of the model "
+                                         r"\[\]; got 'tau'"):
+        lin.ss(inputs=["tau"])
+    with pytest.raises(ValueError, match=r"outputs must be 'coordinates' or 'states'; got "
+                                         r"'all'"):
+        lin.ss(outputs="all")
+    with pytest.raises(ValueError, match=r"a FirstOrderSystem needs one coordinate and no "
+                                         r"mass"):
+        lin.to_first_order_system()
+    first = LagrangeModel([th], 0, ell * th**2 / 2, c * th.diff(t) ** 2 / 2)
+    with pytest.raises(ValueError, match=r"nonlinear_system needs a mass matrix"):
+        first.nonlinear_system({"l": 1.0, "c": 1.0})
+    with pytest.raises(ValueError, match=r"a SecondOrderSystem has one degree of freedom and "
+                                         r"a mass"):
+        first.linearize({"theta": 0}, {"l": 1.0, "c": 1.0}).to_second_order_system()
+    u = dynamicsymbols("u")
+    drift = LagrangeModel([th], th.diff(t) ** 2 / 2, -sp.cos(th - u))
+    with pytest.raises(ValueError, match=r"parameters left unsubstituted: \['t'\]"):
+        drift.linearize({"theta": 0.0}, inputs={"u": sp.Symbol("t")})
+
+
+def test_autonomous_model_without_inputs_gives_a_state_space():
+    model, th, (m, ell, g, c) = pendulum()
+    lin = model.linearize({th: 0.0}, {m: 2.0, ell: 0.5, g: 9.81, c: 0.3})
+    sys = lin.ss()
+    assert sys.input_labels == ["none"] and np.all(sys.B == 0)
+    np.testing.assert_allclose(sys.A, [[0, 1], [-9.81 / 0.5, -0.3 / 0.5]], rtol=1e-14)

@@ -62,9 +62,9 @@ def test_plotting_leaves_global_state_alone():
 PUBLIC = [getattr(sdof, n) for n in sdof.__all__ if inspect.isfunction(getattr(sdof, n))]
 PUBLIC += [getattr(identify, n) for n in identify.__all__ if inspect.isfunction(getattr(identify, n))]
 PUBLIC += [getattr(harmonic, n) for n in harmonic.__all__ if inspect.isfunction(getattr(harmonic, n))]
-from mechlti import lagrange  # noqa: E402  (imports sympy; the purity test runs apart)
+from mechlti import lagrange, models  # noqa: E402  (sympy; the purity test runs apart)
 
-for module in (instruments, discrete, periodic, coulomb, records, elements, lagrange):
+for module in (instruments, discrete, periodic, coulomb, records, elements, lagrange, models):
     PUBLIC += [getattr(module, n) for n in module.__all__ if inspect.isfunction(getattr(module, n))]
 PUBLIC += [getattr(plotting, n) for n in plotting.__all__]
 for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem, systems.MultiDofSystem,
