@@ -21,6 +21,10 @@ identify
     half-power points and FRF fit.
 records
     Time records and FRFs from CSV and UFF files.
+lagrange, models
+    Equations of motion, equilibria and linear models from energies, and the Chapter 1
+    systems ready-made (Ch. 1; these import sympy, so ``import mechlti`` does not load them:
+    ``from mechlti import lagrange, models``).
 systems
     :class:`SecondOrderSystem` and :class:`FirstOrderSystem`, thin holders of physical
     parameters that build python-control objects.

@@ -25,3 +25,13 @@ def test_readme_quick_start_has_two_commands():
     commands = [line for line in block.splitlines() if line.startswith("pip install")]
     assert commands == ['pip install . && mechlti tour',
                         'pip install ".[test]" && python -m pytest']
+
+
+def test_docs_python_blocks_run():
+    import glob
+
+    for path in sorted(glob.glob(os.path.join(REPO, "docs", "*.md"))):
+        with open(path, encoding="utf-8") as fh:
+            blocks = re.findall(r"```python\n(.*?)```", fh.read(), flags=re.S)
+        for block in blocks:
+            exec(compile(block, os.path.basename(path), "exec"), {})
