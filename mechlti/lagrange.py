@@ -135,6 +135,24 @@ class LinearModel:
         return self.mass.shape[0]
 
     @property
+    def natural_frequency(self) -> float:
+        r"""One dof: :math:`\omega_n = \sqrt{k_E/m_E}` (Eq. 1.56); NaN unless k_E > 0 [rad/s]."""
+        m, _, k = self._one_dof()
+        return float(np.sqrt(k / m)) if k > 0 and m > 0 else float("nan")
+
+    @property
+    def damping_ratio(self) -> float:
+        r"""One dof: :math:`\zeta = c_E/(2\sqrt{k_E m_E})` (Eq. 1.56); NaN unless k_E > 0 [-]."""
+        m, c, k = self._one_dof()
+        return float(c / (2.0 * np.sqrt(k * m))) if k > 0 and m > 0 else float("nan")
+
+    def _one_dof(self):
+        if self.mass.shape != (1, 1):
+            raise ValueError(f"natural_frequency and damping_ratio are for one dof; this model "
+                             f"has {self.n_dof}")
+        return self.mass[0, 0], self.damping[0, 0], self.stiffness[0, 0]
+
+    @property
     def first_order(self) -> bool:
         """True when the mass matrix is zero (a first-order model)."""
         return not np.any(self.mass)

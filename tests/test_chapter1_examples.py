@@ -182,7 +182,8 @@ def test_ex_1_9_1_and_1_10_1_crane_equilibria_and_frequencies():
         assert up["theta"] == pytest.approx(down["theta"] + np.pi, abs=1e-12)
         assert (down.stability, up.stability) == ("marginally stable", "unstable")
         lin = model.linearize({"theta": down["theta"]}, par, inputs={"u_ddot": a})
-        assert np.sqrt(lin.stiffness[0, 0] / lin.mass[0, 0]) == pytest.approx(wn, abs=5e-7)
+        assert lin.natural_frequency == pytest.approx(wn, abs=5e-7)
+        assert lin.damping_ratio == 0.0
         assert "Brent" in down.method
     # symbolically: tan(theta_E) = a / g
     a = sp.Symbol("a", positive=True)
@@ -288,6 +289,7 @@ def test_ex_1_9_2_and_1_10_2_actuator_equilibria_and_erratum():
             assert s.natural_frequency / np.sqrt(k / m) == pytest.approx(1.029884, abs=5e-7)
             assert s.damping_ratio * np.sqrt(k * m) / c == pytest.approx(0.728238, abs=5e-7)
         mid = model.linearize({"theta": np.pi}, par)
+        assert np.isnan(mid.natural_frequency) and np.isnan(mid.damping_ratio)
         assert mid.stiffness[0, 0] / mid.mass[0, 0] / (k / m) == pytest.approx(-0.621320,
                                                                               abs=5e-7)
         assert mid.damping[0, 0] == pytest.approx(0.0, abs=1e-12)

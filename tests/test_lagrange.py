@@ -92,6 +92,9 @@ def test_double_pendulum_against_sympy_mechanics():
     assert lin.stability == "asymptotically stable"
     sysm = lin.to_multidof_system()
     assert sysm.n_dof == 2 and np.all(sysm.natural_frequencies > 0)
+    with pytest.raises(ValueError, match=r"natural_frequency and damping_ratio are for one "
+                                         r"dof; this model has 2"):
+        _ = lin.natural_frequency
 
 
 def test_stability_rule_erratum():
