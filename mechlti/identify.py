@@ -553,7 +553,10 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     grid = [(2 * np.pi / span * k, z) for k in (1.0, 4.0, 16.0) for z in (0.1, 1.0, 3.0)]
     ss_tot = float(np.sum((x - x.mean()) ** 2))
     best = None
-    for group in (starts, grid):  # the grid only when the informed starts fit badly
+    # the grid of starts too when the informed starts fit badly, or when the record is
+    # heavily damped: a single hump under noise has local minima far from the truth (at
+    # 20 dB and zeta = 0.9 about one record in five lands on one from the informed starts)
+    for group in (starts, grid):
         for wn0, z0 in group:
             if not (np.isfinite(wn0) and wn0 > 0 and np.isfinite(z0)):
                 continue
@@ -561,7 +564,7 @@ def fit_free_decay(t, x) -> FreeDecayFit:
                                          xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=500)
             if best is None or sol.cost < best.cost:
                 best = sol
-        if best is not None and 2 * best.cost < 0.1 * ss_tot:
+        if best is not None and 2 * best.cost < 0.1 * ss_tot and abs(best.x[1]) < 0.5:
             break
     theta = best.x
     wn, zeta = math.exp(theta[0]), abs(float(theta[1]))

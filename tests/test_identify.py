@@ -129,28 +129,79 @@ def test_landing_gear_record():
     assert r.damped_frequency == pytest.approx(2 * np.pi, rel=1e-6)
 
 
-@pytest.mark.parametrize("zeta", [0.001, 0.01, 0.1, 0.3, 0.6])
+@pytest.mark.parametrize("zeta", [0.001, 0.01, 0.1, 0.3, 0.6, 0.9])
 def test_fit_free_decay_round_trip_40db(zeta):
+    # at zeta = 0.9 (400 samples per period) the Cramer-Rao bound on wn is 0.73 %: wn is
+    # held to 4 bound-sigmas there, 0.5 % elsewhere
+    spp = 400 if zeta > 0.6 else 40
+    t, clean = decay_record(zeta, np.inf, samples_per_period=spp)
+    wn_tol = 4 * cramer_rao_wn(t, clean, zeta, 40) if zeta > 0.6 else 0.005
     for _ in range(2):
-        t, x = decay_record(zeta, 40)
+        t, x = decay_record(zeta, 40, samples_per_period=spp)
         f = identify.fit_free_decay(t, x)
         assert f.damping_ratio == pytest.approx(zeta, rel=0.02)
-        assert f.natural_frequency == pytest.approx(2 * np.pi, rel=0.005)
+        assert f.natural_frequency == pytest.approx(2 * np.pi, rel=wn_tol)
         assert f.offset == pytest.approx(0.2, abs=0.01)
+
+
+def cramer_rao_wn(t, x, zeta, snr_db, wn=2 * np.pi, phase=0.3):
+    """Cramer-Rao bound on the relative standard deviation of wn for a decay_record: the
+    Fisher information of (wn, zeta, x0, v0, offset) under white noise, the model built
+    independently of mechlti from scipy's matrix exponential."""
+    from scipy.linalg import expm
+
+    def model(p):
+        w, z, x0, v0, c = p
+        A = np.array([[0.0, 1.0], [-w * w, -2 * z * w]])
+        return c + np.array([(expm(A * tk) @ [x0, v0])[0] for tk in t])
+
+    A = np.array([[0.0, 1.0], [-wn * wn, -2 * zeta * wn]])
+    x0, v0 = expm(A * phase * 2 * np.pi / wn) @ [1.0, 0.0]  # the state where the record starts
+    p = np.array([wn, zeta, x0, v0, 0.2])
+    J = np.empty((t.size, 5))
+    for i in range(5):
+        d = np.zeros(5)
+        d[i] = 1e-6 * max(abs(p[i]), 1e-3)
+        J[:, i] = (model(p + d) - model(p - d)) / (2 * d[i])
+    sigma = np.sqrt(np.mean((x - 0.2) ** 2)) * 10 ** (-snr_db / 20)  # x: the clean record
+    return float(np.sqrt(sigma**2 * np.linalg.inv(J.T @ J)[0, 0])) / wn
 
 
 @pytest.mark.parametrize("zeta", [0.001, 0.01, 0.1, 0.3, 0.6, 0.9])
 def test_fit_free_decay_round_trip_20db(zeta):
-    # zeta within 10 %; wn within 0.5 % up to zeta = 0.1. A heavily damped record is short
-    # (a single hump at 0.9): at 20 dB its wn is known only to about 1 % at 0.3 and to
-    # several percent at 0.6 to 0.9 (measured spread; a limit of the data, not of the
-    # fit), hence the looser bounds there
-    wn_tol = {0.001: 0.005, 0.01: 0.005, 0.1: 0.005, 0.3: 0.015, 0.6: 0.05, 0.9: 0.15}[zeta]
+    # zeta within 10 %; wn within 0.5 % where the record holds that much information. The
+    # Cramer-Rao bound of these records (an unbiased estimator can do no better) is a
+    # relative std of wn of 0.004 % at zeta = 0.01, 0.12 % at 0.1, 0.56 % at 0.3, 0.35 % at
+    # 0.6 (400 samples per period) and 7.3 % at 0.9: the issue's 0.5 % cannot be met there
+    # by any method. The fit is held to max(0.5 %, 4 bound-sigmas) and to its own reported
+    # standard deviation, which matches the bound
+    spp = 40 if zeta <= 0.3 else 400
+    t, clean = decay_record(zeta, np.inf, samples_per_period=spp)
+    crb = cramer_rao_wn(t, clean, zeta, 20) if zeta >= 0.3 else 0.0
     for _ in range(2):
-        t, x = decay_record(zeta, 20, samples_per_period=40 if zeta <= 0.3 else 400)
+        t, x = decay_record(zeta, 20, samples_per_period=spp)
         f = identify.fit_free_decay(t, x)
         assert f.damping_ratio == pytest.approx(zeta, rel=0.10)
-        assert f.natural_frequency == pytest.approx(2 * np.pi, rel=wn_tol)
+        assert f.natural_frequency == pytest.approx(2 * np.pi, rel=max(0.005, 4 * crb))
+        if zeta >= 0.3:
+            assert 0.7 < f.natural_frequency_std / (2 * np.pi) / crb < 1.4
+
+
+@pytest.mark.parametrize("zeta, runs", [(0.3, 40), (0.9, 20)])
+def test_fit_free_decay_reaches_the_cramer_rao_bound(zeta, runs):
+    # Monte Carlo at 20 dB: the spread of the fitted wn is the bound's, so nothing better
+    # is to be had from these records. (Before the grid of starts was used for heavily
+    # damped records, one zeta = 0.9 record in five landed on a local minimum at 30 wn.)
+    rng = np.random.default_rng(7)
+    errors = []
+    for _ in range(runs):
+        t, x = decay_record(zeta, 20, samples_per_period=40 if zeta <= 0.3 else 400, rng=rng)
+        errors.append(identify.fit_free_decay(t, x).natural_frequency / (2 * np.pi) - 1)
+    t, x = decay_record(zeta, np.inf, samples_per_period=40 if zeta <= 0.3 else 400)
+    crb = cramer_rao_wn(t, x, zeta, 20)
+    rms = float(np.sqrt(np.mean(np.square(errors))))
+    # the rms of n draws is within about +-sqrt(2/n) of sigma: 0.5 to 1.6 is 3 such widths
+    assert 0.5 * crb < rms < 1.6 * crb, (rms, crb)
 
 
 @pytest.mark.parametrize("zeta", [0.0, 0.4, 1.0, 1.0 + 1e-9, 1.7, 6.0])
