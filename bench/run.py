@@ -299,6 +299,60 @@ def case_lagrange_chain(mode: str) -> Result:
 # ---------------------------------------------------------------------------------------
 
 
+@case
+def case_lagrange_sweep(mode: str) -> Result:
+    """Overhead crane over 10,000 cart accelerations: LagrangeModel.linearizer (lambdified)
+    against a loop of LagrangeModel.linearize."""
+    import sympy as sp
+
+    from mechlti import models
+
+    n = {"full": 10_000, "quick": 10_000, "smoke": 50}[mode]
+    n_loop = {"full": 100, "quick": 40, "smoke": 5}[mode]
+    repeats = {"full": 5, "quick": 3, "smoke": 1}[mode]
+    a, g = sp.symbols("a g", positive=True)
+    acc = np.linspace(0.0, 20.0, n)
+    par = {"M": 500.0, "m": 50.0, "l": 1.0, "c": 5.0, "g": 9.81}
+
+    def ours():  # from a fresh model: the equations, the symbolic work and lambdify timed too
+        crane = models.overhead_crane()
+        sweep = crane.linearizer({"theta": sp.atan(a / g)}, inputs={"u_ddot": a})
+        return sweep(a=acc, g=9.81, l=1.0, m=50.0, c=5.0)
+
+    sub = acc[:: n // n_loop][:n_loop]
+
+    def loop():  # one fresh model, its equations reused by every linearize
+        t0 = time.perf_counter()
+        crane = models.overhead_crane()
+        out = [crane.linearize({"theta": np.arctan(sub[0] / 9.81)}, par,
+                               inputs={"u_ddot": sub[0]})]
+        t1 = time.perf_counter()
+        out += [crane.linearize({"theta": np.arctan(x / 9.81)}, par, inputs={"u_ddot": x})
+                for x in sub[1:]]
+        return t1 - t0, time.perf_counter() - t1, out
+
+    mech = median_time(ours, repeats)
+    runs = [loop() for _ in range(repeats)]
+    first = float(np.median([r[0] for r in runs]))
+    rest = float(np.median([r[1] for r in runs]))
+    base = first + rest * (n - 1) / (sub.size - 1)  # the setup once, the points scaled
+    res = ours()
+    idx = np.searchsorted(acc, sub)
+    theirs = runs[0][2]
+    rel = max(float(np.max(np.abs(res.natural_frequency[idx] - [x.natural_frequency
+                                                                for x in theirs])
+                           / res.natural_frequency[idx])),
+              float(np.max(np.abs(res.damping_ratio[idx] - [x.damping_ratio for x in theirs])
+                           / res.damping_ratio[idx])))
+    notes = [f"{n:,} cart accelerations; the linearize loop ran on {sub.size} of them and its "
+             f"time (after the first point, which holds the model's setup) was scaled to {n:,}; both "
+             "sides start from a fresh model",
+             f"largest relative difference of wn and zeta {rel:.1e}; target is ours (the issue "
+             "asks for a fast sweep, no figure; the loop itself reuses compiled Jacobians)"]
+    return Result("lagrange_sweep", mech, base, "LagrangeModel.linearize loop", rel, 20.0,
+                  notes, {"n": n, "n_baseline": int(sub.size)})
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="a run of under a minute")

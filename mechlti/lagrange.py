@@ -775,25 +775,50 @@ class LagrangeModel:
             names = sorted(str(self._to_func(x)) for x in left)
             raise ValueError(f"parameters left unsubstituted: {names}")
 
+    @cached_property
+    def _equations_compiled(self):
+        """M, C, K, the input matrix and the static terms as functions of the symbols,
+        taken from the full equations at rest and lambdified once (the equations route)."""
+        p = self._plain
+        f = self._plain_eom
+        chans = self._channels(f)
+        rest = {x: 0 for x in (*p["v"], *p["a"])}
+        M, C, K = (f.jacobian(x).subs(rest) for x in (p["a"], p["v"], p["s"]))
+        E = (sp.Matrix.hstack(*[-sp.diff(f, c[0]) for c in chans]).subs(rest) if chans
+             else sp.zeros(self.n_dof, 0))
+        odd = [m for m in (M, C, K, E) if m.has(sp.DiracDelta)]  # d sgn(v)/dv at v = 0
+        terms = [list(sp.Add.make_args(fi)) for fi in f.subs(rest)]
+        free = set().union(*(e.free_symbols for m in (M, C, K, E) for e in m),
+                           *(x.free_symbols for row in terms for x in row)) - set(p["s"])
+        args = sorted(free, key=lambda x: str(self._to_func(x)))
+        fun = sp.lambdify([args, p["s"]], [M.tolist(), C.tolist(), K.tolist(), E.tolist(),
+                                           terms], "numpy")
+        return fun, args, chans, bool(odd)
+
     def _linearize_equations(self, eq, values):
         p = self._plain
-        chans = self._channels(self._plain_eom)
-        op = {sym: values.get(sym, 0) for sym, _, _ in p["w"].values()}
-        params = {k: v for k, v in values.items() if k not in op}
-        f = self._plain_eom.subs(params)
-        jac_in = [sp.diff(f, c[0]).subs(op) for c in chans]
-        f = f.subs(op)
-        self._check_numeric(f, *jac_in)
-        rest = {**{x: 0 for x in (*p["v"], *p["a"])}, **eq}
-
-        def num(m):
-            return np.array(m.subs(rest), dtype=float).reshape(m.shape)
-
-        M, C, K = (num(f.jacobian(x)) for x in (p["a"], p["v"], p["s"]))
-        E = (np.column_stack([-num(j)[:, 0] for j in jac_in]) if jac_in
-             else np.zeros((self.n_dof, 0)))
-        residual = self._residual(f.subs({x: 0 for x in (*p["v"], *p["a"])}), eq)
-        return M, C, K, E, chans, residual
+        fun, args, chans, odd = self._equations_compiled
+        if odd:
+            raise ValueError("the equations of motion are not differentiable at rest (a "
+                             "Coulomb friction term sgn(qdot) or |qdot|): no linear model")
+        inputs = {sym for sym, _, _ in p["w"].values()}
+        missing = [a for a in args if a not in values and a not in inputs]
+        if missing:
+            names = sorted(str(self._to_func(x)) for x in missing)
+            raise ValueError(f"parameters left unsubstituted: {names}")
+        try:
+            vals = [float(values.get(a, 0)) for a in args]
+        except TypeError as exc:
+            left = sorted(str(v) for a, v in values.items() if a in args and v.free_symbols)
+            raise ValueError(f"parameters left unsubstituted: {left}") from exc
+        M, C, K, E, terms = fun(vals, [float(eq[s]) for s in p["s"]])
+        n = self.n_dof
+        out = [np.array(m, dtype=float).reshape(n, -1) for m in (M, C, K)]
+        E = np.array(E, dtype=float).reshape(n, len(chans))
+        magnitudes = [[abs(complex(x)) for x in row] for row in terms]
+        residual = (np.array([abs(sum(complex(x) for x in row)) for row in terms]),
+                    np.array([sum(row) for row in magnitudes]))
+        return (*out, E, chans, residual)
 
     def _residual(self, static, eq):
         """The static equations at the point: (values, sums of their terms' magnitudes)."""
@@ -872,6 +897,9 @@ class LagrangeModel:
                     H[j, i] += float(coef)
             return H
 
+        if any(e.has(sp.Abs, sp.sign) and (e.free_symbols & set(v_)) for e in (Tq, Dq)):
+            raise ValueError("the equations of motion are not differentiable at rest (a "
+                             "Coulomb friction term sgn(qdot) or |qdot|): no linear model")
         M = quadratic_form(Tq)
         C = quadratic_form(Dq) + np.array(
             [[num(sp.diff(a[i], s_[j]) - sp.diff(a[j], s_[i]) - sp.diff(phi[i], v_[j]))

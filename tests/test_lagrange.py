@@ -276,3 +276,17 @@ def test_autonomous_model_without_inputs_gives_a_state_space():
     sys = lin.ss()
     assert sys.input_labels == ["none"] and np.all(sys.B == 0)
     np.testing.assert_allclose(sys.A, [[0, 1], [-9.81 / 0.5, -0.3 / 0.5]], rtol=1e-14)
+
+
+def test_coulomb_friction_has_no_linear_model():
+    from mechlti import models
+
+    msg = r"not differentiable at rest \(a Coulomb friction term sgn\(qdot\) or \|qdot\|\)"
+    cam = models.motor_cam()  # motion input: the equations route
+    par = {"J_O": 0.01, "k": 50.0, "N": 100.0, "e": 0.01, "a": 0.03, "mu": 0.2}
+    with pytest.raises(ValueError, match=msg):
+        cam.linearize({"psi": 0.0}, par, check=False)
+    x = dynamicsymbols("x")
+    block = LagrangeModel([x], x.diff(t) ** 2 / 2, 10 * x**2 / 2, 0.3 * sp.Abs(x.diff(t)))
+    with pytest.raises(ValueError, match=msg):
+        block.linearize({"x": 0.0})
