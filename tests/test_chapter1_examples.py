@@ -484,3 +484,32 @@ def test_crane_against_python_control_linearize():
     # and the nonlinear model at rest stays at rest
     np.testing.assert_allclose(nl.updfcn(0.0, [down["theta"], 0.0], [a, 0.0], {}), 0.0,
                                atol=1e-12)
+
+
+# --------------------------------------------------------------- properties
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+PLATE = models.eccentric_plate()
+PLATE_SWEEP = {q: PLATE.linearizer({"psi": q}) for q in (0.0, np.pi)}
+
+
+@settings(max_examples=30)
+@given(a=st.floats(0.05, 5.0), b_frac=st.floats(0.01, 0.99), d=st.floats(0.0, 4.0),
+       m=st.floats(0.1, 100.0), ic=st.floats(1e-3, 10.0), at_pi=st.booleans())
+def test_routes_and_sweep_agree_on_the_eccentric_plate(a, b_frac, d, m, ic, at_pi):
+    # the energies route, the full-equations route and the lambdified sweep are three
+    # computations of one linear model; psi = 0 is always an equilibrium, psi = pi only for
+    # b = a/2, so the equilibrium check is off
+    par = {"a": a, "b": b_frac * a, "d": d, "m": m, "I_C": ic, "g": 9.81}
+    q = np.pi if at_pi else 0.0
+    fast = PLATE.linearize({"psi": q}, par, method="energies", check=False)
+    full = PLATE.linearize({"psi": q}, par, method="equations", check=False)
+    sweep = PLATE_SWEEP[q](**par)
+    for x, y in ((fast, full), (fast, sweep)):
+        for attr in ("mass", "damping", "stiffness"):
+            u, v = getattr(x, attr), np.reshape(getattr(y, attr), (1, 1))
+            np.testing.assert_allclose(u, v, rtol=1e-11, atol=1e-11 * np.max(np.abs(u)))
+    if not at_pi:  # the closed form of Ex. 1.10.3, any b
+        wn2 = m * 9.81 * (a**2 + (a - b_frac * a) * d) / ((a - b_frac * a) * (ic + m * (a + d)**2))
+        assert fast.stiffness[0, 0] / fast.mass[0, 0] == pytest.approx(wn2, rel=1e-11)
