@@ -423,9 +423,8 @@ class LagrangeModel:
             for k, suffix in enumerate(_SUFFIX):
                 w[f.diff(self.t, k) if k else f] = (sp.Dummy(_name(f) + suffix, real=True),
                                                     _name(f) + suffix, kind)
-        derivs = sorted(w.items(), key=lambda kv: -getattr(kv[0], "derivative_count", 0))
         forward = dict([*zip(self.qdd, a, strict=True), *zip(self.qd, v, strict=True),
-                        *((k, val[0]) for k, val in derivs), *zip(self.q, s, strict=True)])
+                        *((k, val[0]) for k, val in w.items()), *zip(self.q, s, strict=True)])
         back = {sym: f for f, sym in forward.items()}
         return {"s": s, "v": v, "a": a, "w": w, "forward": forward, "back": back, "n": n}
 
@@ -474,18 +473,25 @@ class LagrangeModel:
         return out
 
     # -- equations ------------------------------------------------------------------------
+    def _inertial(self) -> sp.Matrix:
+        """d/dt dT/dqd - dT/dq, in the plain symbols (the time derivative taken on functions)."""
+        p = self._plain
+        T = self._plain_energies[0][0]
+        rows = []
+        for s, v in zip(p["s"], p["v"], strict=True):
+            dTdv = sp.diff(T, v)
+            ddt = self._to_plain(sp.diff(self._to_func(dTdv), self.t)) if dTdv != 0 else 0
+            rows.append(ddt - sp.diff(T, s))
+        return sp.Matrix(rows)
+
     @cached_property
     def _plain_eom(self) -> sp.Matrix:
         p = self._plain
-        (T, V, D, P), F = self._plain_energies
-        rows = []
-        for i in range(self.n_dof):
-            s, v = p["s"][i], p["v"][i]
-            dTdv = sp.diff(T, v)
-            ddt = self._to_plain(sp.diff(self._to_func(dTdv), self.t)) if dTdv != 0 else 0
-            rows.append(sp.expand(ddt - sp.diff(T, s) + sp.diff(V, s) + sp.diff(D, v)
-                                  - sp.diff(P, v) - F[i]))
-        return sp.Matrix(rows)
+        (_, V, D, P), F = self._plain_energies
+        inertial = self._inertial()
+        return sp.Matrix([sp.expand(inertial[i] + sp.diff(V, s) + sp.diff(D, v) - sp.diff(P, v)
+                                    - F[i])
+                          for i, (s, v) in enumerate(zip(p["s"], p["v"], strict=True))])
 
     def equations_of_motion(self) -> sp.Matrix:
         r"""Left-hand sides that vanish along motions (Eq. 1.22).
@@ -510,13 +516,7 @@ class LagrangeModel:
         zero = {sym: 0 for f, (sym, _, kind) in p["w"].items() if kind == "motion"}
         (T, V, D, P), F = self._plain_energies
         m = sp.hessian(T, p["v"])
-        acc = sp.Matrix(p["a"])
-        inertial = []
-        for i in range(self.n_dof):
-            dTdv = sp.diff(T, p["v"][i])
-            ddt = self._to_plain(sp.diff(self._to_func(dTdv), self.t)) if dTdv != 0 else 0
-            inertial.append(ddt - sp.diff(T, p["s"][i]))
-        rest = sp.Matrix(inertial) - m * acc  # h plus the inertial part of phi_m
+        rest = self._inertial() - m * sp.Matrix(p["a"])  # h plus the inertial part of phi_m
         gradV = sp.Matrix([sp.diff(V, si) for si in p["s"]])
         gradD = sp.Matrix([sp.diff(D, vi) for vi in p["v"]])
         h = rest.subs(zero)
@@ -728,9 +728,7 @@ class LagrangeModel:
             if any(si not in sol for si in p["s"]):
                 continue
             coords = {nm: sol[si] for nm, si in zip(self.coordinate_names, p["s"], strict=True)}
-            K = self._plain_eom.jacobian(p["s"]).subs({x: 0 for x in (*p["v"], *p["a"])})
-            K = self._to_func(K.subs(self._values(parameters, inputs)).subs(
-                {sym: 0 for sym, _, _ in p["w"].values()}).subs(sol))
+            K = self.symbolic_linearization(coords, parameters, inputs=inputs)["stiffness"]
             stability = None
             if not left:
                 eq = dict(zip(self.q, (float(sol[si]) for si in p["s"]), strict=True))
@@ -815,19 +813,14 @@ class LagrangeModel:
         n = self.n_dof
         out = [np.array(m, dtype=float).reshape(n, -1) for m in (M, C, K)]
         E = np.array(E, dtype=float).reshape(n, len(chans))
-        magnitudes = [[abs(complex(x)) for x in row] for row in terms]
-        residual = (np.array([abs(sum(complex(x) for x in row)) for row in terms]),
-                    np.array([sum(row) for row in magnitudes]))
-        return (*out, E, chans, residual)
+        return (*out, E, chans, self._residual(terms))
 
-    def _residual(self, static, eq):
-        """The static equations at the point: (values, sums of their terms' magnitudes)."""
-        vals, scales = [], []
-        for fi in static:
-            terms = [complex(term.subs(eq)) for term in sp.Add.make_args(fi)]
-            vals.append(abs(sum(terms)))
-            scales.append(sum(abs(x) for x in terms))
-        return np.array(vals), np.array(scales)
+    @staticmethod
+    def _residual(terms):
+        """Numeric values of each static equation's terms -> (|sum|, sum of |term|) per row."""
+        rows = [[complex(x) for x in row] for row in terms]
+        return (np.array([abs(sum(row)) for row in rows]),
+                np.array([sum(abs(x) for x in row) for row in rows]))
 
     def _not_equilibrium(self, residual, K, eq):
         """None if the point is an equilibrium, else the relative size of the residual.
@@ -909,7 +902,8 @@ class LagrangeModel:
         E = np.array([[num(sp.diff(phi_sym[i], c[0]).subs(op)) for c in chans]
                       for i in range(n)]).reshape(n, len(chans))
         static = sp.Matrix([sp.diff(W, s_[i]) - phi[i] for i in range(n)]).subs(zero_v)
-        return M, C, K, E, chans, self._residual(static, eq)
+        terms = [[term.subs(eq) for term in sp.Add.make_args(fi)] for fi in static]
+        return M, C, K, E, chans, self._residual(terms)
 
     def linearize(self, equilibrium, parameters=None, *, inputs=None, method: str = "auto",
                   check: bool = True) -> LinearModel:
