@@ -14,6 +14,7 @@ which gives the zeta above.
 import sys
 
 import numpy as np
+import sympy as sp
 
 from mechlti import models
 from mechlti.plotting import new_axes, save_figure
@@ -34,8 +35,9 @@ for eq in act.equilibria(par, search=(0.0, 2 * np.pi - 1e-3)):
     print(line)
 
 theta = np.linspace(0, 2 * np.pi, 721)
-half = theta / 2
-phi_p = -a * ((2 * k * a - m * par["g"]) * np.sin(half) - k * a) * np.cos(half)
+values = {x: par[str(x)] for x in act.parameters}
+potential = act.generalized_forces().potential[0].subs(values)  # phi_p, from the model
+phi_p = sp.lambdify(act.q[0], potential, "numpy")(theta)
 (ax,) = new_axes(1)
 ax.plot(np.degrees(theta), phi_p)
 ax.axhline(0.0, color="k", lw=0.5)

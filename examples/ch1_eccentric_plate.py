@@ -14,6 +14,7 @@ energy" means. The search reports them, classified unstable.
 import sys
 
 import numpy as np
+import sympy as sp
 
 from mechlti import models
 from mechlti.plotting import new_axes, save_figure
@@ -37,8 +38,8 @@ print(f"psi_E = pi loses its stiffness at d = "
       f"{d[np.flatnonzero(res.stiffness[:, 0, 0] <= 0)[0]]:.2f} m (d_C = 2a)")
 
 psi = np.linspace(-0.1, 2 * np.pi - 0.1, 1000)
-theta = 2 * psi  # a / (a - b) = 2
-V = -mga * ((1 - 0.5) * np.cos(theta) + 1.5 * np.cos(psi))
+values = {x: par[str(x)] for x in plate.parameters}
+V = sp.lambdify(plate.q[0], plate.V.subs(values), "numpy")(psi)  # the model's potential
 ax1, ax2 = new_axes(2, figsize=(6.4, 6.4), sharex=False)
 ax1.plot(np.degrees(psi), V)
 ax1.set_xlabel("ψ [deg]")

@@ -21,7 +21,7 @@ c, m, ell, g = sp.symbols("c m l g", positive=True)
 V = -2 * g / (5 * ell) * (4 * sp.cos(th) + 3 * sp.sin(th))  # per unit generalized mass
 model = LagrangeModel([th], th.diff(t) ** 2 / 2, V,
                       sp.Rational(6, 5) * c / (m * ell**2) * th.diff(t) ** 2)
-par = {"c": 0.02, "m": 1.5, "l": 0.5, "g": 9.81}
+par = {c: 0.02, m: 1.5, ell: 0.5, g: 9.81}
 for eq in model.equilibria(par, search=(0.0, 2 * np.pi)):
     lin = model.linearize({"theta": eq["theta"]}, par)
     line = f"theta_E = {np.degrees(eq['theta']):.4f} deg: {eq.stability}"
@@ -33,7 +33,7 @@ for eq in model.equilibria(par, search=(0.0, 2 * np.pi)):
 
 x = np.linspace(0, 2 * np.pi, 721)
 (ax,) = new_axes(1)
-ax.plot(np.degrees(x), -2 * 9.81 / (5 * 0.5) * (4 * np.cos(x) + 3 * np.sin(x)))
+ax.plot(np.degrees(x), sp.lambdify(th, V.subs(par), "numpy")(x))
 ax.axvline(np.degrees(np.arctan(0.75)), ls=":", color="gray")
 ax.axvline(np.degrees(np.arctan(0.75)) + 180, ls=":", color="gray")
 ax.set_xlabel("θ [deg]")

@@ -237,8 +237,7 @@ def test_ex_1_10_3_eccentric_plate_frequencies():
     # catalog R8: a = 1, b = 0.5, d = 1.5, m = 1, I_C = 0.5, g = 9.81
     model = models.eccentric_plate()
     par = {"m": 1.0, "I_C": 0.5, "a": 1.0, "b": 0.5, "d": 1.5, "g": 9.81}
-    wn = [np.sqrt(model.linearize({"psi": q}, par).stiffness[0, 0]
-                  / model.linearize({"psi": q}, par).mass[0, 0]) for q in (0.0, np.pi)]
+    wn = [model.linearize({"psi": q}, par).natural_frequency for q in (0.0, np.pi)]
     np.testing.assert_allclose(wn, [2.255364, 2.557342], atol=5e-7)
     # general b, psi_E = 0: wn^2 = m g [a^2 + (a - b) d] / ((a - b)[I_C + m (a + d)^2])
     sweep = model.linearizer({"psi": 0})
