@@ -10,7 +10,7 @@ import sys
 
 import numpy as np
 
-from mechlti import coulomb, sdof
+from mechlti import coulomb, damping, sdof
 from mechlti.plotting import new_axes, save_figure
 
 m, k, friction = 1.0, 100.0, 1.0
@@ -21,7 +21,7 @@ print(f"rest positions {np.round(r.rest_positions, 4).tolist()} m, "
       f"{r.half_cycles} half cycles, stops at t = {r.stop_time:.4f} s "
       f"at x = {r.final_position:.4f} m")
 wn = np.sqrt(k / m)
-c_eq = coulomb.coulomb_equivalent_damping(friction, wn, x0)
+c_eq = damping.coulomb_equivalent_damping(friction, wn, x0)
 zeta = c_eq / (2 * np.sqrt(k * m))
 print(f"equivalent viscous damping at the first amplitude: c = {c_eq:.4f} N s/m, "
       f"zeta = {zeta:.4f}")

@@ -10,12 +10,12 @@ import sys
 
 import numpy as np
 
-from mechlti import SecondOrderSystem, identify
+from mechlti import SecondOrderSystem, damping
 from mechlti.plotting import new_axes, save_figure
 
 weight, g = 1.0e6, 9.81
 mass = weight / g
-zeta = identify.damping_ratio_from_decrement(np.log(100 / 5))  # Eq. 2.27
+zeta = damping.damping_ratio_from_decrement(np.log(100 / 5))  # Eq. 2.27
 wn = 2 * np.pi / np.sqrt(1 - zeta**2)  # damped frequency 2 pi rad/s
 gear = SecondOrderSystem.from_natural_frequency(wn, zeta, mass=mass)
 print(f"zeta = {gear.damping_ratio:.4f}, omega_n = {gear.natural_frequency:.4f} rad/s")

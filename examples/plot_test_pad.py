@@ -11,13 +11,13 @@ import sys
 import numpy as np
 from scipy import optimize
 
-from mechlti import identify, sdof
+from mechlti import damping, sdof
 from mechlti.plotting import new_axes, save_figure
 
 g, h, alpha = 9.81, 1.0, 0.01
 v1 = 2 * alpha / (1 + alpha) * np.sqrt(2 * g * h)  # pad velocity just after impact
 delta = np.log(0.022 / 0.005) / 5
-zeta = identify.damping_ratio_from_decrement(delta)
+zeta = damping.damping_ratio_from_decrement(delta)
 wn = np.pi / np.sqrt(1 - zeta**2)
 t1 = optimize.brentq(lambda t: sdof.doublet_response(wn, zeta, t), 0.1, 1.0)
 x_max = v1 * sdof.impulse_response(wn, zeta, t1)

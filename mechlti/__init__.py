@@ -4,6 +4,9 @@ Modules
 -------
 sdof
     Closed-form time responses of first- and second-order systems (Angeles, Ch. 2).
+damping
+    Decrement, damping ratio, energy per cycle and equivalent dashpots; the damping
+    regimes (Sections 1.7, 2.3.2.1, 2.7.5, 2.9).
 elements
     Springs, dashpots, their arrays and friction forces (Sections 1.5, 1.7, 1.8).
 harmonic
@@ -35,7 +38,7 @@ Importing mechlti imports numpy and scipy only: python-control and matplotlib lo
 when a function needs them, sympy never at import.
 """
 
-from . import coulomb, discrete, elements, harmonic, identify, instruments, periodic, records, sdof
+from . import coulomb, damping, discrete, elements, harmonic, identify, instruments, periodic, records, sdof
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __version__ = "0.1.0"
@@ -45,6 +48,7 @@ __all__ = [
     "FirstOrderSystem",
     "MultiDofSystem",
     "sdof",
+    "damping",
     "elements",
     "discrete",
     "harmonic",

@@ -241,7 +241,7 @@ def _identify(args) -> int:
         fit = identify.fit_free_decay(t, x)
         out["fit"] = fit
         try:
-            out["decrement"] = identify.logarithmic_decrement(t, x)
+            out["decrement"] = identify.fit_decrement(t, x)
         except ValueError as exc:
             out["decrement"] = f"not applicable: {exc}"
         if args.plot is not None:

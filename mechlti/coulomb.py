@@ -24,7 +24,6 @@ __all__ = [
     "coulomb_response",
     "coulomb_rest_positions",
     "coulomb_decay_per_cycle",
-    "coulomb_equivalent_damping",
 ]
 
 
@@ -247,36 +246,3 @@ def coulomb_decay_per_cycle(stiffness, friction_force):
     return _v.finish(4.0 * fr / k, k, fr)
 
 
-def coulomb_equivalent_damping(friction_force, frequency, amplitude):
-    r"""Viscous damping that dissipates as much per cycle as Coulomb friction, :math:`4\mu N/(\pi\omega A)`.
-
-    Parameters
-    ----------
-    friction_force : array_like
-        Friction force :math:`\mu N`, >= 0 [N]
-    frequency : array_like
-        Angular frequency of the motion, > 0 [rad/s]
-    amplitude : array_like
-        Amplitude of the motion, > 0 [m]
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Equivalent damping coefficient [N·s/m]
-
-    Notes
-    -----
-    Friction dissipates :math:`4\mu N A` per cycle; a dashpot :math:`\pi c\omega A^2`
-    (Eq. 2.155). Equating them gives :math:`c_{eq}`, which grows as the amplitude falls.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> round(coulomb_equivalent_damping(1.0, 10.0, 0.1) * np.pi, 12)
-    4.0
-    """
-    fr = _v.nonnegative(friction_force, "friction_force")
-    w = _v.positive(frequency, "frequency")
-    a = _v.positive(amplitude, "amplitude")
-    fr, w, a = _v.broadcast(friction_force=fr, frequency=w, amplitude=a)
-    return _v.finish(4.0 * fr / (np.pi * w * a), fr, w, a)

@@ -25,6 +25,7 @@ from scipy import linalg, signal
 
 from . import _validation as _v
 from . import sdof
+from .damping import fastest_rate
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __all__ = [
@@ -251,8 +252,7 @@ def suggest_sampling_time(system, *, samples_per_period: float = 20.0) -> float:
     if not n > 1:
         raise ValueError(f"samples_per_period must be > 1; got {n!r}")
     if isinstance(system, SecondOrderSystem):
-        z, wn = system.damping_ratio, system.natural_frequency
-        fastest = wn if z <= 1 else (z + math.sqrt((z - 1) * (z + 1))) * wn
+        fastest = fastest_rate(system.natural_frequency, system.damping_ratio)
     else:
         A = np.asarray(_continuous(system).A, float)
         fastest = float(np.max(np.abs(np.linalg.eigvals(A)))) if A.size else 0.0

@@ -10,7 +10,6 @@ from __future__ import annotations
 import numpy as np
 
 from . import _validation as _v
-from .harmonic import hysteretic_equivalent_damping
 
 __all__ = [
     "axial_stiffness",
@@ -22,7 +21,6 @@ __all__ = [
     "crank_spring_torque",
     "in_series",
     "in_parallel",
-    "hysteretic_equivalent_damping",
     "coulomb_friction",
     "coulomb_friction_saturated",
 ]

@@ -30,9 +30,6 @@ __all__ = [
     "Resonance",
     "half_power_bandwidth",
     "HalfPower",
-    "energy_per_cycle",
-    "damping_from_energy",
-    "hysteretic_equivalent_damping",
     "cosine_response",
     "sine_response",
     "first_order_cosine_response",
@@ -360,107 +357,6 @@ def half_power_bandwidth(damping_ratio) -> HalfPower:
         q = 1.0 / (2.0 * z)
     return HalfPower(_v.finish(lower, z0), _v.finish(upper, z0), _v.finish(upper - lower, z0),
                      _v.finish(q, z0))
-
-
-def energy_per_cycle(damping, frequency, amplitude):
-    r"""Energy a dashpot dissipates per cycle of harmonic motion, :math:`E = \pi c\omega M^2`.
-
-    Parameters
-    ----------
-    damping : array_like
-        Viscous damping coefficient c, >= 0 [N·s/m]
-    frequency : array_like
-        Angular frequency ω of the motion, >= 0 [rad/s]
-    amplitude : array_like
-        Displacement amplitude M, >= 0 [m]
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Energy per cycle [J]
-
-    References
-    ----------
-    Angeles (2011), Eqs. 1.40b, 2.150 to 2.155.
-
-    Examples
-    --------
-    >>> round(energy_per_cycle(2.0, 3.0, 0.1), 7)
-    0.1884956
-    """
-    c = _v.nonnegative(damping, "damping")
-    w = _v.nonnegative(frequency, "frequency")
-    m = _v.nonnegative(amplitude, "amplitude")
-    c, w, m = _v.broadcast(damping=c, frequency=w, amplitude=m)
-    return _v.finish(np.pi * c * w * m * m, c, w, m)  # Eq. 2.155
-
-
-def damping_from_energy(energy_per_cycle, frequency, amplitude):
-    r"""Equivalent viscous damping from measured energy per cycle, :math:`c = E/(\pi\omega M^2)`.
-
-    Parameters
-    ----------
-    energy_per_cycle : array_like
-        Energy dissipated per cycle, >= 0 [J]
-    frequency : array_like
-        Angular frequency of the motion, > 0 [rad/s]
-    amplitude : array_like
-        Displacement amplitude, > 0 [m]
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Equivalent damping coefficient [N·s/m]
-
-    Notes
-    -----
-    The book's damping-identification formula, Eq. 2.155 solved for c.
-
-    References
-    ----------
-    Angeles (2011), Eq. 2.155.
-
-    Examples
-    --------
-    >>> round(damping_from_energy(0.1884955592, 3.0, 0.1), 9)
-    2.0
-    """
-    e = _v.nonnegative(energy_per_cycle, "energy_per_cycle")
-    w = _v.positive(frequency, "frequency")
-    m = _v.positive(amplitude, "amplitude")
-    e, w, m = _v.broadcast(energy_per_cycle=e, frequency=w, amplitude=m)
-    return _v.finish(e / (np.pi * w * m * m), e, w, m)
-
-
-def hysteretic_equivalent_damping(hysteretic_coefficient, frequency):
-    r"""Dashpot equivalent to hysteretic damping :math:`E = \alpha A^2`: :math:`c = \alpha/(\pi\omega)`.
-
-    Parameters
-    ----------
-    hysteretic_coefficient : array_like
-        :math:`\alpha` in :math:`E_c = \alpha A^2`, measured, >= 0 [N/m]
-    frequency : array_like
-        Angular frequency of the motion, > 0 [rad/s]
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Equivalent viscous damping coefficient [N·s/m]
-
-    References
-    ----------
-    Angeles (2011), Section 1.7, Eqs. 1.40a, 1.41.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> round(hysteretic_equivalent_damping(np.pi * 6.0, 3.0), 12)
-    2.0
-    """
-    a = _v.nonnegative(hysteretic_coefficient, "hysteretic_coefficient")
-    w = _v.positive(frequency, "frequency")
-    a, w = _v.broadcast(hysteretic_coefficient=a, frequency=w)
-    return _v.finish(a / (np.pi * w), a, w)  # Eq. 1.41
 
 
 # ----------------------------------------------------------------------------------------

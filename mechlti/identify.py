@@ -17,109 +17,24 @@ import numpy as np
 from scipy import optimize
 
 from . import _validation as _v
+from .damping import damping_ratio_from_decrement
+from .damping import regime as damping_regime
 
 __all__ = [
-    "decrement_from_damping_ratio",
-    "damping_ratio_from_decrement",
-    "logarithmic_decrement",
-    "DecrementResult",
+    "fit_decrement",
+    "DecrementFit",
     "fit_free_decay",
     "FreeDecayFit",
     "half_power",
     "HalfPowerResult",
     "fit_frf",
     "FRFFit",
-    "equivalent_viscous_damping",
-    "hysteretic_coefficient",
     "FRFKind",
 ]
 
 FRFKind = Literal["receptance", "mobility", "accelerance"]
 
 _TWO_PI = 2.0 * np.pi
-
-
-def decrement_from_damping_ratio(damping_ratio, *, approximate: bool = False):
-    r"""Logarithmic decrement of an underdamped system.
-
-    Parameters
-    ----------
-    damping_ratio : array_like
-        Damping ratio :math:`\zeta`, in [0, 1) [-]
-    approximate : bool, optional
-        Use the small-damping form :math:`\delta \approx 2\pi\zeta` (Eq. 2.28).
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Logarithmic decrement :math:`\delta` [-]
-
-    Notes
-    -----
-    :math:`\delta = \zeta\omega_n T_d = 2\pi\zeta/\sqrt{1-\zeta^2}` (Eq. 2.26): it depends
-    on neither :math:`\omega_n` nor the initial conditions. A system with
-    :math:`\zeta \ge 1` does not oscillate and has no decrement.
-
-    References
-    ----------
-    Angeles (2011), Eqs. 2.26, 2.28.
-
-    Examples
-    --------
-    >>> round(decrement_from_damping_ratio(0.1), 10)
-    0.6314838834
-    """
-    z0 = _v.nonnegative(damping_ratio, "damping_ratio")
-    if np.any(z0 >= 1):
-        bad = z0[z0 >= 1] if z0.ndim else z0
-        raise ValueError(
-            "damping_ratio must be < 1 for a logarithmic decrement (a system with "
-            f"damping_ratio >= 1 does not oscillate); got {float(np.ravel(bad)[0])!r}"
-        )
-    if approximate:
-        out = _TWO_PI * z0  # Eq. 2.28
-    else:
-        out = _TWO_PI * z0 / np.sqrt((1.0 - z0) * (1.0 + z0))  # Eq. 2.26
-    return _v.finish(np.asarray(out), z0)
-
-
-def damping_ratio_from_decrement(decrement, *, approximate: bool = False):
-    r"""Damping ratio from a logarithmic decrement.
-
-    Parameters
-    ----------
-    decrement : array_like
-        Logarithmic decrement :math:`\delta`, >= 0 [-]
-    approximate : bool, optional
-        Use the small-damping form :math:`\zeta \approx \delta/(2\pi)` (Eq. 2.28).
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Damping ratio :math:`\zeta` [-]
-
-    Notes
-    -----
-    :math:`\zeta = \delta/\sqrt{(2\pi)^2 + \delta^2}` (Eq. 2.27). With peaks N cycles
-    apart, :math:`\delta = \ln(x_k/x_{k+N})/N` (Eq. 2.29).
-
-    References
-    ----------
-    Angeles (2011), Eqs. 2.27 to 2.29; Examples 2.3.2 and 2.4.2.
-
-    Examples
-    --------
-    Landing gear, Ex. 2.3.2: the second peak is 5 % of the first.
-
-    >>> round(damping_ratio_from_decrement(np.log(20.0)), 4)
-    0.4304
-    """
-    d0 = _v.nonnegative(decrement, "decrement")
-    if approximate:
-        out = d0 / _TWO_PI  # Eq. 2.28
-    else:
-        out = d0 / np.hypot(_TWO_PI, d0)  # Eq. 2.27
-    return _v.finish(np.asarray(out), d0)
 
 
 # ----------------------------------------------------------------------------------------
@@ -149,7 +64,7 @@ class _Result:
 
 
 @dataclass(frozen=True)
-class DecrementResult(_Result):
+class DecrementFit(_Result):
     """Logarithmic decrement of a free-decay record, and what follows from it.
 
     ``*_std`` are one-standard-deviation uncertainties from the scatter of the peaks about
@@ -333,7 +248,7 @@ def _window_fit(t, x, centre, w, half, sigma=0.0):
     return coef, int(win.sum())
 
 
-def logarithmic_decrement(t, x, *, cycles=None) -> DecrementResult:
+def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
     r"""Logarithmic decrement of a free-decay record, robust to noise and offset.
 
     Parameters
@@ -348,7 +263,7 @@ def logarithmic_decrement(t, x, *, cycles=None) -> DecrementResult:
 
     Returns
     -------
-    DecrementResult
+    DecrementFit
 
     Notes
     -----
@@ -385,7 +300,7 @@ def logarithmic_decrement(t, x, *, cycles=None) -> DecrementResult:
     >>> from mechlti import sdof
     >>> t = np.linspace(0, 10, 2001)
     >>> x = 0.3 + sdof.free_response(2 * np.pi, 0.05, t, 1.0, 0.0)
-    >>> r = logarithmic_decrement(t, x)
+    >>> r = fit_decrement(t, x)
     >>> round(r.damping_ratio, 6), round(r.natural_frequency, 5)
     (0.05, 6.28319)
     """
@@ -478,7 +393,7 @@ def logarithmic_decrement(t, x, *, cycles=None) -> DecrementResult:
     zeta = damping_ratio_from_decrement(delta)
     dz = float(4 * np.pi**2 / (4 * np.pi**2 + delta**2) ** 1.5 * delta_std)
     wd = 2 * np.pi / Td
-    return DecrementResult(
+    return DecrementFit(
         decrement=float(delta), decrement_std=float(delta_std), damping_ratio=float(zeta),
         damping_ratio_std=dz, damped_frequency=wd,
         natural_frequency=wd / math.sqrt((1 - zeta) * (1 + zeta)), offset=float(c),
@@ -508,7 +423,7 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     (:func:`mechlti.sdof.free_response`) is linear in :math:`x_0, v_0, c`; these are
     eliminated by linear least squares inside the residual (variable projection), so the
     nonlinear search is over :math:`\ln\omega_n` and ζ only, from starting values given by
-    Prony's method (and :func:`logarithmic_decrement` when it applies). Uncertainties come
+    Prony's method (and :func:`fit_decrement` when it applies). Uncertainties come
     from the Jacobian at the optimum. Works across ζ = 1 since the closed forms are smooth
     there.
 
@@ -545,7 +460,7 @@ def fit_free_decay(t, x) -> FreeDecayFit:
             if wn0 > 0:
                 starts.append((wn0, float(-np.real(lam[0] + lam[1]) / (2 * wn0))))
     try:
-        d = logarithmic_decrement(t, x)
+        d = fit_decrement(t, x)
         starts.append((d.natural_frequency, d.damping_ratio))
     except ValueError:
         pass
@@ -580,8 +495,7 @@ def fit_free_decay(t, x) -> FreeDecayFit:
         z_std = math.sqrt(max(cov[1, 1], 0.0))
     except np.linalg.LinAlgError:
         wn_std = z_std = math.nan
-    regime = ("undamped" if zeta == 0 else "underdamped" if zeta < 1 - 1e-9
-              else "critically damped" if zeta <= 1 + 1e-9 else "overdamped")
+    regime = damping_regime(zeta)
     return FreeDecayFit(natural_frequency=wn, natural_frequency_std=wn_std, damping_ratio=zeta,
                         damping_ratio_std=z_std, x0=float(coef[0]), v0=float(coef[1]),
                         offset=float(coef[2]), regime=regime,
@@ -842,64 +756,3 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
 # ----------------------------------------------------------------------------------------
 
 
-def equivalent_viscous_damping(energy_per_cycle, amplitude, frequency):
-    r"""Viscous damping coefficient from measured energy per cycle, :math:`c = E/(\pi\omega A^2)`.
-
-    Parameters
-    ----------
-    energy_per_cycle : array_like
-        Energy dissipated per cycle of harmonic motion, >= 0 [J]
-    amplitude : array_like
-        Displacement amplitude, > 0 [m]
-    frequency : array_like
-        Angular frequency, > 0 [rad/s]
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Equivalent damping coefficient [N·s/m]
-
-    Notes
-    -----
-    Eq. 2.155 (Eq. 1.40b) solved for c; :func:`mechlti.harmonic.damping_from_energy` with the
-    arguments in this order.
-
-    Examples
-    --------
-    >>> round(equivalent_viscous_damping(0.1884955592, 0.1, 3.0), 9)
-    2.0
-    """
-    from .harmonic import damping_from_energy
-
-    return damping_from_energy(energy_per_cycle, frequency, amplitude)
-
-
-def hysteretic_coefficient(energy_per_cycle, amplitude):
-    r"""Hysteretic damping coefficient :math:`\alpha = E/A^2` from measured energy per cycle.
-
-    Parameters
-    ----------
-    energy_per_cycle : array_like
-        Energy dissipated per cycle, >= 0 [J]
-    amplitude : array_like
-        Deformation amplitude, > 0 [m]
-
-    Returns
-    -------
-    float or numpy.ndarray
-        α in :math:`E_c = \alpha A^2` [N/m]; the equivalent dashpot at frequency ω is
-        :math:`\alpha/(\pi\omega)` (:func:`mechlti.harmonic.hysteretic_equivalent_damping`).
-
-    References
-    ----------
-    Angeles (2011), Section 1.7, Eqs. 1.40a, 1.41.
-
-    Examples
-    --------
-    >>> hysteretic_coefficient(0.5, 0.1)
-    50.0
-    """
-    e = _v.nonnegative(energy_per_cycle, "energy_per_cycle")
-    a = _v.positive(amplitude, "amplitude")
-    e, a = _v.broadcast(energy_per_cycle=e, amplitude=a)
-    return _v.finish(e / (a * a), e, a)

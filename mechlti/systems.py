@@ -15,17 +15,14 @@ from typing import Literal, get_args
 import numpy as np
 
 from . import _validation as _v
-from . import sdof
-from .identify import decrement_from_damping_ratio
+from . import damping, sdof
+from .damping import Regime
 
 __all__ = ["SecondOrderSystem", "FirstOrderSystem", "MultiDofSystem", "Output", "Regime"]
 
 Output = Literal["displacement", "velocity", "acceleration"]
-Regime = Literal["undamped", "underdamped", "critically damped", "overdamped"]
 
 _SIGNAL = {"displacement": "x", "velocity": "v", "acceleration": "a"}
-# damping ratios within this relative distance of 1 count as critically damped
-_CRITICAL_TOL = 4 * np.finfo(float).eps
 
 
 def _outputs(output) -> tuple[str, ...]:
@@ -209,19 +206,14 @@ class SecondOrderSystem:
 
         A damping ratio within four rounding units of 1 counts as critically damped.
         """
-        z = self.damping_ratio
-        if z == 0.0:
-            return "undamped"
-        if abs(z - 1.0) <= _CRITICAL_TOL:
-            return "critically damped"
-        return "underdamped" if z < 1 else "overdamped"
+        return damping.regime(self.damping_ratio)
 
     @property
     def logarithmic_decrement(self) -> float:
         """Logarithmic decrement :math:`2\\pi\\zeta/\\sqrt{1-\\zeta^2}` (Eq. 2.26); inf when ζ >= 1 [-]."""
         if self.damping_ratio >= 1 or self.regime == "critically damped":
             return math.inf
-        return decrement_from_damping_ratio(self.damping_ratio)
+        return damping.decrement_from_damping_ratio(self.damping_ratio)
 
     @property
     def static_deflection(self) -> float:

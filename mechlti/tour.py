@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize
 
-from . import identify
+from . import damping
 from .systems import SecondOrderSystem
 
 __all__ = ["LandingGearStudy", "landing_gear_study", "run_tour"]
@@ -66,7 +66,7 @@ def landing_gear_study(weight=1.0e6, damped_frequency_hz=1.0, peak_ratio=20.0,
     """
     mass = weight / G
     delta = math.log(peak_ratio)
-    zeta = identify.damping_ratio_from_decrement(delta)
+    zeta = damping.damping_ratio_from_decrement(delta)
     wn = 2 * math.pi * damped_frequency_hz / math.sqrt((1 - zeta) * (1 + zeta))
     system = SecondOrderSystem.from_natural_frequency(wn, zeta, mass=mass)
     x0, v0 = -weight / system.stiffness, touchdown_velocity

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from scipy import optimize
 
-from mechlti import FirstOrderSystem, SecondOrderSystem, identify, sdof
+from mechlti import FirstOrderSystem, SecondOrderSystem, damping, sdof
 from mechlti.tour import landing_gear_study
 
 G = 9.81
@@ -142,7 +142,7 @@ def test_ex_2_4_2_test_pad():
     assert v1 == pytest.approx(0.08771, abs=5e-6)
     delta = np.log(0.022 / 0.005) / 5  # peaks 1 and 6 read from Fig. 2.26 (Eq. 2.29)
     assert delta == pytest.approx(0.29632, abs=5e-6)
-    zeta = identify.damping_ratio_from_decrement(delta)
+    zeta = damping.damping_ratio_from_decrement(delta)
     assert zeta == pytest.approx(0.04711, abs=5e-6)
     wn = np.pi / np.sqrt(1 - zeta**2)  # damped period 2 s
     assert wn == pytest.approx(3.1451, abs=5e-5)

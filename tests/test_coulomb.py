@@ -104,14 +104,6 @@ def test_stick_band_and_frictionless():
     assert free.stop_time == np.inf
 
 
-def test_equivalent_damping():
-    # the dashpot with c_eq dissipates 4 mu N A per cycle, like the friction
-    from mechlti import harmonic
-
-    c = coulomb.coulomb_equivalent_damping(2.0, 10.0, 0.05)
-    assert harmonic.energy_per_cycle(c, 10.0, 0.05) == pytest.approx(4 * 2.0 * 0.05, rel=1e-14)
-
-
 def test_bad_input():
     with pytest.raises(ValueError, match=r"friction_force must be finite and >= 0; got -1.0"):
         coulomb.coulomb_response(1.0, 100.0, -1.0, [0.0], 0.1)

@@ -17,8 +17,6 @@ def test_catalog_reference_values():
     assert elements.circular_shaft_stiffness(80e9, 0.01, 1.0) == pytest.approx(1256.637, abs=5e-4)
     assert elements.torsional_stiffness(80e9, np.pi * 0.01**4 / 2, 1.0) == pytest.approx(
         elements.circular_shaft_stiffness(80e9, 0.01, 1.0), rel=1e-15)
-    assert elements.hysteretic_equivalent_damping(1000.0, 10.0) == pytest.approx(31.830989,
-                                                                                 abs=5e-7)
 
 
 @pytest.mark.parametrize("hd, f_half, slope0, slope1", [(0.4, 0.53, 1.16, 0.92),

@@ -210,20 +210,6 @@ def test_half_power_missing_points():
     assert np.isfinite(hp.upper[1]) and np.isnan(hp.bandwidth[1])
 
 
-def test_energy_per_cycle_round_trip():
-    e = harmonic.energy_per_cycle(2.0, 3.0, 0.1)
-    assert e == pytest.approx(0.1884956, abs=5e-8)
-    assert harmonic.damping_from_energy(e, 3.0, 0.1) == pytest.approx(2.0, rel=1e-15)
-    # energy per cycle equals the integral of c xdot^2 over one period
-    from scipy import integrate
-
-    c, w, m = 2.0, 3.0, 0.1
-    val, _ = integrate.quad(lambda t: c * (w * m * np.sin(w * t + 0.3)) ** 2, 0, 2 * np.pi / w)
-    assert e == pytest.approx(val, rel=1e-12)
-    # hysteretic: E = alpha A^2 -> c = alpha / (pi w)
-    assert harmonic.hysteretic_equivalent_damping(0.6, 3.0) == pytest.approx(0.6 / (3 * np.pi))
-
-
 # ---------------------------------------------------------------------------------------
 # total harmonic responses
 # ---------------------------------------------------------------------------------------
@@ -389,7 +375,5 @@ def test_bad_input():
     with pytest.raises(ValueError, match=r"part must be one of \('total', 'steady', "
                                          r"'transient'\); got 'all'"):
         harmonic.sine_response(1.0, 0.1, 1.0, 1.0, part="all")
-    with pytest.raises(ValueError, match=r"amplitude must be finite and > 0; got 0.0"):
-        harmonic.damping_from_energy(1.0, 1.0, 0.0)
     with pytest.raises(ValueError, match=r"wavelength must be finite and > 0; got -2.0"):
         harmonic.bump_response(1.0, 0.1, 1.0, -2.0, 1.0)

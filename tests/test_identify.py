@@ -2,65 +2,14 @@
 
 import numpy as np
 import pytest
-from hypothesis import given
-from hypothesis import strategies as st
-
-from mechlti import identify
-
-
-@pytest.mark.parametrize(
-    "zeta, delta",  # catalog §3.5 golden values (10 decimals)
-    [(0.01, 0.0628349949), (0.05, 0.3145527023), (0.1, 0.6314838834), (0.2, 1.2825498302),
-     (0.5, 3.6275987285)],
-)
-def test_golden_decrements(zeta, delta):
-    assert identify.decrement_from_damping_ratio(zeta) == pytest.approx(delta, abs=5e-11)
-    assert identify.damping_ratio_from_decrement(delta) == pytest.approx(zeta, abs=1e-10)
-
-
-def test_book_examples():
-    # Ex. 2.3.2: second peak 5 % of the first -> delta = 2.9957, zeta = 0.4304
-    assert identify.damping_ratio_from_decrement(np.log(20)) == pytest.approx(0.4304, abs=5e-5)
-    # Ex. 2.4.2: delta = ln(4.4)/5 -> exact 0.04711, approximate delta/(2 pi) 0.04716 (E10)
-    d = np.log(4.4) / 5
-    assert identify.damping_ratio_from_decrement(d) == pytest.approx(0.04711, abs=5e-6)
-    assert identify.damping_ratio_from_decrement(d, approximate=True) == pytest.approx(
-        0.04716, abs=5e-6)
-    assert identify.decrement_from_damping_ratio(0.1, approximate=True) == pytest.approx(
-        0.2 * np.pi, rel=1e-15)
-
-
-@given(st.floats(0, 1 - 1e-9))
-def test_round_trip(zeta):
-    back = identify.damping_ratio_from_decrement(identify.decrement_from_damping_ratio(zeta))
-    assert back == pytest.approx(zeta, rel=1e-13, abs=1e-300)
-
-
-def test_broadcasting_and_types():
-    z = np.array([[0.0, 0.1], [0.2, 0.3]])
-    d = identify.decrement_from_damping_ratio(z)
-    assert d.shape == (2, 2)
-    assert type(identify.decrement_from_damping_ratio(0.1)) is float
-    np.testing.assert_allclose(identify.damping_ratio_from_decrement(d), z, rtol=1e-14)
-
-
-def test_bad_input():
-    with pytest.raises(ValueError, match=r"damping_ratio must be < 1 for a logarithmic "
-                                         r"decrement .* got 1.0"):
-        identify.decrement_from_damping_ratio(1.0)
-    with pytest.raises(ValueError, match=r"got 1.5"):
-        identify.decrement_from_damping_ratio([0.2, 1.5])
-    with pytest.raises(ValueError, match=r"decrement must be finite and >= 0; got -0.1"):
-        identify.damping_ratio_from_decrement(-0.1)
-    with pytest.raises(ValueError, match=r"damping_ratio must be finite and >= 0; got nan"):
-        identify.decrement_from_damping_ratio(np.nan)
-
 
 # ---------------------------------------------------------------------------------------
 # free-decay records
 # ---------------------------------------------------------------------------------------
-
-from mechlti import sdof  # noqa: E402
+from mechlti import (
+    identify,
+    sdof,  # noqa: E402
+)
 
 RNG = np.random.default_rng(2024)
 
@@ -82,37 +31,37 @@ def decay_record(zeta, snr_db, *, wn=2 * np.pi, offset=0.2, samples_per_period=4
 
 @pytest.mark.parametrize("zeta, snr, tol", [(z, 40, 0.02) for z in (0.001, 0.01, 0.05, 0.1, 0.2)]
                          + [(z, 20, 0.10) for z in (0.001, 0.01, 0.05, 0.1)])
-def test_logarithmic_decrement_round_trip(zeta, snr, tol):
+def test_fit_decrement_round_trip(zeta, snr, tol):
     # the criteria: zeta within 2 % (40 dB) and 10 % (20 dB), wn within 0.5 %.
     # At 20 dB a decay with zeta = 0.2 keeps only 4 half cycles above the noise, too few
     # for wn to 0.5 %: fit_free_decay is the method there (tested below)
     for _ in range(2):
         t, x = decay_record(zeta, snr)
-        r = identify.logarithmic_decrement(t, x)
+        r = identify.fit_decrement(t, x)
         assert r.damping_ratio == pytest.approx(zeta, rel=tol)
         assert r.natural_frequency == pytest.approx(2 * np.pi, rel=0.005)
         assert r.offset == pytest.approx(0.2, abs=0.05)
         assert r.damping_ratio_std > 0
 
 
-def test_logarithmic_decrement_noise_free():
+def test_fit_decrement_noise_free():
     # the window model e^(-sigma tau)(a cos + b sin) + c is then exact; period and decay
     # rate are refined by four fixed-point passes, which leaves about 1e-5. (At zeta = 0.5
     # a record down to 1 % holds two cycles: too few whole windows, a clear error instead)
     for zeta in (0.001, 0.05, 0.3):
         t, x = decay_record(zeta, np.inf)
-        r = identify.logarithmic_decrement(t, x)
+        r = identify.fit_decrement(t, x)
         assert r.damping_ratio == pytest.approx(zeta, rel=1e-4)
         assert r.natural_frequency == pytest.approx(2 * np.pi, rel=1e-5)
 
 
-def test_logarithmic_decrement_coarse_sampling_and_cycles():
+def test_fit_decrement_coarse_sampling_and_cycles():
     t, x = decay_record(0.02, 40, samples_per_period=8)
-    r = identify.logarithmic_decrement(t, x)
+    r = identify.fit_decrement(t, x)
     assert r.damping_ratio == pytest.approx(0.02, rel=0.02)
     # Eq. 2.29 with peaks N cycles apart, as the book does
     t, x = decay_record(0.05, np.inf)
-    r = identify.logarithmic_decrement(t, x, cycles=3)
+    r = identify.fit_decrement(t, x, cycles=3)
     assert r.damping_ratio == pytest.approx(0.05, rel=1e-6) and "Eq. 2.29" in r.method
     assert "decrement" in str(r) and r.to_dict()["peaks_used"] == 2
 
@@ -124,7 +73,7 @@ def test_landing_gear_record():
     s = landing_gear_study().system
     t = np.linspace(0, 3, 3001)
     x = s.free_response(t, -0.20246, 10.0)
-    r = identify.logarithmic_decrement(t, x, cycles=1)
+    r = identify.fit_decrement(t, x, cycles=1)
     assert r.damping_ratio == pytest.approx(0.4304, abs=5e-5)
     assert r.damped_frequency == pytest.approx(2 * np.pi, rel=1e-6)
 
@@ -226,18 +175,18 @@ def test_fit_free_decay_every_regime(zeta):
 def test_decay_errors_name_the_problem():
     t = np.linspace(0, 1, 200)
     with pytest.raises(ValueError, match=r"does not oscillate .* fit_free_decay"):
-        identify.logarithmic_decrement(t, sdof.free_response(10.0, 3.0, t, 1.0, 0.0))
+        identify.fit_decrement(t, sdof.free_response(10.0, 3.0, t, 1.0, 0.0))
     with pytest.raises(ValueError, match=r"shorter than one cycle"):
-        identify.logarithmic_decrement(t, np.cos(2 * np.pi * 0.3 * t) * np.exp(-0.1 * t))
+        identify.fit_decrement(t, np.cos(2 * np.pi * 0.3 * t) * np.exp(-0.1 * t))
     with pytest.raises(ValueError, match=r"t must be strictly increasing; got t\[2\] = 0.2 and "
                                          r"t\[3\] = 0.1"):
-        identify.logarithmic_decrement([0, 0.1, 0.2, 0.1, 0.4, 0.5, 0.6, 0.7], np.ones(8))
+        identify.fit_decrement([0, 0.1, 0.2, 0.1, 0.4, 0.5, 0.6, 0.7], np.ones(8))
     with pytest.raises(ValueError, match=r"x must be finite; got nan at index 3"):
         identify.fit_free_decay(t, np.where(np.arange(200) == 3, np.nan, 1.0))
     with pytest.raises(ValueError, match=r"the record is too short: got 5 samples"):
         identify.fit_free_decay(np.arange(5.0), np.ones(5))
     with pytest.raises(ValueError, match=r"cycles must be a whole number >= 1; got 0"):
-        identify.logarithmic_decrement(t, np.cos(40 * t), cycles=0)
+        identify.fit_decrement(t, np.cos(40 * t), cycles=0)
 
 
 # ---------------------------------------------------------------------------------------
@@ -303,17 +252,7 @@ def test_frf_errors():
         identify.fit_frf(w, frf(w, 10.0, 0.1, 0), band=(20, 10))
 
 
-def test_energy_methods():
-    assert identify.equivalent_viscous_damping(np.pi * 2 * 3 * 0.01, 0.1, 3.0) == \
-        pytest.approx(2.0)
-    alpha = identify.hysteretic_coefficient(0.5, 0.1)
-    assert alpha == pytest.approx(50.0, rel=1e-15)
-    from mechlti import harmonic
-
-    assert harmonic.hysteretic_equivalent_damping(alpha, 2.0) == pytest.approx(50 / (2 * np.pi))
-
-
 def test_short_heavily_damped_record_says_use_the_fit():
     t, x = decay_record(0.5, np.inf)
     with pytest.raises(ValueError, match=r"too few for a decrement .*fit_free_decay"):
-        identify.logarithmic_decrement(t, x)
+        identify.fit_decrement(t, x)
