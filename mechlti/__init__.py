@@ -3,7 +3,9 @@
 Modules
 -------
 sdof
-    Closed-form time responses of first- and second-order systems (Angeles, Ch. 2).
+    Closed-form time responses of second-order systems (Angeles, Ch. 2).
+first_order
+    Closed forms of first-order systems: unit, total and harmonic responses.
 damping
     Decrement, damping ratio, energy per cycle and equivalent dashpots; the damping
     regimes (Sections 1.7, 2.3.2.1, 2.7.5, 2.9).
@@ -38,7 +40,7 @@ Importing mechlti imports numpy and scipy only: python-control and matplotlib lo
 when a function needs them, sympy never at import.
 """
 
-from . import coulomb, damping, discrete, elements, harmonic, identify, instruments, periodic, records, sdof
+from . import coulomb, damping, discrete, elements, first_order, harmonic, identify, instruments, periodic, records, sdof
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __version__ = "0.1.0"
@@ -48,6 +50,7 @@ __all__ = [
     "FirstOrderSystem",
     "MultiDofSystem",
     "sdof",
+    "first_order",
     "damping",
     "elements",
     "discrete",

@@ -24,7 +24,7 @@ import numpy as np
 from scipy import linalg, signal
 
 from . import _validation as _v
-from . import sdof
+from . import first_order, sdof
 from .damping import fastest_rate
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
@@ -106,8 +106,8 @@ def zoh(system, sampling_time):
         gamma = np.array([[sdof.step_response(wn, z, T)], [sdof.impulse_response(wn, z, T)]]) / m
         return phi, gamma
     if isinstance(system, FirstOrderSystem):
-        phi = np.array([[sdof.first_order_impulse_response(system.rate, T)]])
-        gamma = np.array([[system.input_gain * sdof.first_order_step_response(system.rate, T)]])
+        phi = np.array([[first_order.impulse_response(system.rate, T)]])
+        gamma = np.array([[system.input_gain * first_order.step_response(system.rate, T)]])
         return phi, gamma
     sys = _continuous(system)
     A, B = np.asarray(sys.A, float), np.asarray(sys.B, float)

@@ -24,16 +24,12 @@ __all__ = [
     "phase_angle",
     "transmissibility",
     "transmissibility_phase",
-    "first_order_magnification",
-    "first_order_phase_angle",
     "resonance",
     "Resonance",
     "half_power_bandwidth",
     "HalfPower",
     "cosine_response",
     "sine_response",
-    "first_order_cosine_response",
-    "first_order_sine_response",
     "bump_response",
     "Part",
 ]
@@ -206,59 +202,6 @@ def transmissibility_phase(frequency_ratio, damping_ratio):
     r0, z0, r, z = _ratio_args(frequency_ratio, damping_ratio)
     out = np.arctan(2.0 * z * r) + np.asarray(phase_angle(r, z))  # Eq. 2.167
     return _v.finish(out, r0, z0)
-
-
-def first_order_magnification(frequency_ratio):
-    r"""First-order magnification factor :math:`\mu_f = 1/\sqrt{1 + (\omega/a)^2}`.
-
-    Parameters
-    ----------
-    frequency_ratio : array_like
-        :math:`\omega/a = \omega\tau`, >= 0 [-]
-
-    Returns
-    -------
-    float or numpy.ndarray
-        :math:`\mu_f = aM` [-]
-
-    References
-    ----------
-    Angeles (2011), Eqs. 2.118a, 2.156, 2.158.
-
-    Examples
-    --------
-    >>> round(first_order_magnification(1.0), 7)
-    0.7071068
-    """
-    r0 = _v.nonnegative(frequency_ratio, "frequency_ratio")
-    return _v.finish(1.0 / np.hypot(1.0, r0), r0)  # Eq. 2.158
-
-
-def first_order_phase_angle(frequency_ratio):
-    r"""First-order phase :math:`\phi_f = -\arctan(\omega/a)`.
-
-    Parameters
-    ----------
-    frequency_ratio : array_like
-        :math:`\omega/a`, >= 0 [-]
-
-    Returns
-    -------
-    float or numpy.ndarray
-        :math:`\phi_f \in (-\pi/2, 0]` [rad]
-
-    References
-    ----------
-    Angeles (2011), Eqs. 2.118b, 2.158.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> round(float(np.degrees(first_order_phase_angle(10.0))), 4)
-    -84.2894
-    """
-    r0 = _v.nonnegative(frequency_ratio, "frequency_ratio")
-    return _v.finish(-np.arctan(r0), r0)  # Eq. 2.158
 
 
 class Resonance(NamedTuple):
@@ -510,103 +453,6 @@ def sine_response(natural_frequency, damping_ratio, frequency, t, *, part: Part 
     True
     """
     return _harmonic("sin", natural_frequency, damping_ratio, frequency, t, part)
-
-
-def _first_order_harmonic(kind, rate, frequency, t, part):
-    part = _check_part(part)
-    a0 = _v.real(rate, "rate")
-    w0 = _v.positive(frequency, "frequency")
-    t0 = _v.real(t, "t")
-    a, w, t = _v.broadcast(rate=a0, frequency=w0, t=t0)
-    d = a * a + w * w
-    if kind == "cos":  # Eqs. 2.115 to 2.118
-        steady = (a * np.cos(w * t) + w * np.sin(w * t)) / d
-        x0 = a / d
-    else:  # Eqs. 2.120 to 2.124
-        steady = (a * np.sin(w * t) - w * np.cos(w * t)) / d
-        x0 = -w / d
-    on = t >= 0.0
-    with np.errstate(over="ignore"):
-        transient = -x0 * np.exp(-a * np.where(on, t, 0.0))
-    if part == "steady":
-        return _v.finish(steady, a0, w0, t0)
-    if part == "transient":
-        return _v.finish(np.where(on, transient, 0.0), a0, w0, t0)
-    return _v.finish(np.where(on, steady + transient, 0.0), a0, w0, t0)
-
-
-def first_order_cosine_response(rate, frequency, t, *, part: Part = "total"):
-    r"""Zero-state response of :math:`\dot x + ax = (\cos\omega t)u(t)`.
-
-    Parameters
-    ----------
-    rate : array_like
-        Coefficient a [1/s]
-    frequency : array_like
-        Input frequency ω, > 0 [rad/s]
-    t : array_like
-        Time [s]
-    part : {"total", "steady", "transient"}, optional
-        The total response, :math:`M\cos(\omega t+\phi)`, or the transient
-        :math:`-a e^{-at}/(a^2+\omega^2)`.
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Response per unit input amplitude [s]
-
-    Notes
-    -----
-    :math:`x_C = (-ae^{-at} + a\cos\omega t + \omega\sin\omega t)/(a^2+\omega^2)` (Eq. 2.115),
-    :math:`M = 1/\sqrt{a^2+\omega^2}`, :math:`\phi = -\arctan(\omega/a)` (Eq. 2.118).
-
-    References
-    ----------
-    Angeles (2011), Eqs. 2.112 to 2.118.
-
-    Examples
-    --------
-    >>> round(first_order_cosine_response(1.0, 1.0, 0.0), 12)
-    0.0
-    """
-    return _first_order_harmonic("cos", rate, frequency, t, part)
-
-
-def first_order_sine_response(rate, frequency, t, *, part: Part = "total"):
-    r"""Zero-state response of :math:`\dot x + ax = (\sin\omega t)u(t)`.
-
-    Parameters
-    ----------
-    rate : array_like
-        Coefficient a [1/s]
-    frequency : array_like
-        Input frequency ω, > 0 [rad/s]
-    t : array_like
-        Time [s]
-    part : {"total", "steady", "transient"}, optional
-        The total response, :math:`M\sin(\omega t+\phi)`, or the transient
-        :math:`\omega e^{-at}/(a^2+\omega^2)`.
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Response per unit input amplitude [s]
-
-    Notes
-    -----
-    :math:`x_S = (\omega e^{-at} + a\sin\omega t - \omega\cos\omega t)/(a^2+\omega^2)`
-    (Eq. 2.120).
-
-    References
-    ----------
-    Angeles (2011), Eqs. 2.119 to 2.124.
-
-    Examples
-    --------
-    >>> round(first_order_sine_response(1.0, 1.0, 0.0), 12)
-    0.0
-    """
-    return _first_order_harmonic("sin", rate, frequency, t, part)
 
 
 def bump_response(natural_frequency, damping_ratio, t, wavelength, speed, height=1.0):

@@ -16,7 +16,7 @@ import numpy as np
 from scipy import integrate
 
 from . import _validation as _v
-from . import harmonic
+from . import first_order, harmonic
 from .systems import FirstOrderSystem, SecondOrderSystem
 
 __all__ = [
@@ -348,8 +348,8 @@ def _gains(system, w, what):
         if not a > 0:
             raise ValueError(f"a first-order system needs rate > 0 for a steady state; got "
                              f"{a!r}")
-        mag = b / a * np.asarray(harmonic.first_order_magnification(w / a))
-        ph = np.asarray(harmonic.first_order_phase_angle(w / a))
+        mag = b / a * np.asarray(first_order.magnification_factor(w / a))
+        ph = np.asarray(first_order.phase_angle(w / a))
         return mag * np.exp(1j * ph), b / a  # Eqs. 2.207 to 2.209
     if not isinstance(system, SecondOrderSystem):
         raise TypeError(f"system must be a SecondOrderSystem or FirstOrderSystem; got "

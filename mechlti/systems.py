@@ -15,7 +15,7 @@ from typing import Literal, get_args
 import numpy as np
 
 from . import _validation as _v
-from . import damping, sdof
+from . import damping, first_order, sdof
 from .damping import Regime
 
 __all__ = ["SecondOrderSystem", "FirstOrderSystem", "MultiDofSystem", "Output", "Regime"]
@@ -680,7 +680,7 @@ class FirstOrderSystem:
         x0 : array_like
             Initial state [unit of x]
         """
-        return sdof.first_order_free_response(self._rate, t, x0)
+        return first_order.free_response(self._rate, t, x0)
 
     def impulse_response(self, t):
         """:math:`b\\,h_I(t)` (Eq. 2.42b).
@@ -690,7 +690,7 @@ class FirstOrderSystem:
         t : array_like
             Time [s]
         """
-        return self._gain * sdof.first_order_impulse_response(self._rate, t)
+        return self._gain * first_order.impulse_response(self._rate, t)
 
     def step_response(self, t):
         """:math:`b\\,h_S(t)` (Eq. 2.60c).
@@ -700,7 +700,7 @@ class FirstOrderSystem:
         t : array_like
             Time [s]
         """
-        return self._gain * sdof.first_order_step_response(self._rate, t)
+        return self._gain * first_order.step_response(self._rate, t)
 
     def ramp_response(self, t):
         """:math:`b\\,h_R(t)` (Eq. 2.62, corrected).
@@ -710,7 +710,7 @@ class FirstOrderSystem:
         t : array_like
             Time [s]
         """
-        return self._gain * sdof.first_order_ramp_response(self._rate, t)
+        return self._gain * first_order.ramp_response(self._rate, t)
 
     def total_response(self, t, u, x0=0.0):
         """Response to an input history from :math:`x(0) = x_0` (Eq. 2.86).
@@ -726,7 +726,7 @@ class FirstOrderSystem:
         """
         b = self._gain
         f = (lambda s: b * u(s)) if callable(u) else b * _v.real(u, "u")
-        return sdof.first_order_total_response(self._rate, t, f, x0)
+        return first_order.total_response(self._rate, t, f, x0)
 
 
 def _square_symmetric(value, name: str, n: int | None):

@@ -43,14 +43,6 @@ def test_catalog_table(zeta, r, mu, phi, muF, psi, muV, phiV, muY, phiY):
     assert instruments.Accelerometer(3.0, zeta).magnification(r) == pytest.approx(mu, abs=5e-8)
 
 
-def test_first_order_factors():
-    assert harmonic.first_order_magnification(1.0) == pytest.approx(0.7071068, abs=5e-8)
-    assert 20 * np.log10(harmonic.first_order_magnification(1.0)) == pytest.approx(-3.0103, abs=5e-5)
-    assert harmonic.first_order_magnification(10.0) == pytest.approx(0.0995037, abs=5e-8)
-    assert harmonic.first_order_phase_angle(10.0) / DEG == pytest.approx(-84.2894, abs=5e-5)
-    assert harmonic.first_order_phase_angle(0.1) / DEG == pytest.approx(-5.7106, abs=5e-5)
-
-
 # ---------------------------------------------------------------------------------------
 # against python-control's frequency response of the matching transfer functions
 # ---------------------------------------------------------------------------------------
@@ -276,25 +268,6 @@ def test_parts_and_identity_2_108():
                                -dxc / w + sdof.impulse_response(wn, zeta, t) / w, atol=1e-9)
     assert np.isnan(harmonic.cosine_response(wn, 0.0, wn, 1.0, part="steady"))
     assert harmonic.cosine_response(wn, zeta, w, -1.0) == 0.0
-
-
-def test_first_order_harmonic_responses():
-    a, w = 0.7, 2.0
-    t = np.linspace(0, 8, 801)
-    sys = ct.ss([[-a, 0, 0], [0, 0, -w], [0, w, 0]], np.zeros((3, 1)), [[1, 0, 0]], [[0]])
-    # x' = -a x + cos(w t): the cascade with an oscillator, as above
-    sys_c = ct.ss([[-a, 1, 0], [0, 0, -w], [0, w, 0]], np.zeros((3, 1)), [[1, 0, 0]], [[0]])
-    sys_s = ct.ss([[-a, 0, 1], [0, 0, -w], [0, w, 0]], np.zeros((3, 1)), [[1, 0, 0]], [[0]])
-    del sys
-    xc = ct.initial_response(sys_c, t, X0=[0, 1, 0]).outputs
-    xs = ct.initial_response(sys_s, t, X0=[0, 1, 0]).outputs
-    np.testing.assert_allclose(harmonic.first_order_cosine_response(a, w, t), xc, atol=1e-13)
-    np.testing.assert_allclose(harmonic.first_order_sine_response(a, w, t), xs, atol=1e-13)
-    steady = harmonic.first_order_cosine_response(a, w, t, part="steady")
-    M = 1 / np.hypot(a, w)
-    np.testing.assert_allclose(steady, M * np.cos(w * t - np.arctan(w / a)), atol=1e-15)
-    np.testing.assert_allclose(harmonic.first_order_sine_response(a, w, t, part="transient"),
-                               w * np.exp(-a * t) / (a * a + w * w), atol=1e-15)
 
 
 def test_constant_and_linear_inputs_are_step_and_ramp():

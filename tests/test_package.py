@@ -9,15 +9,10 @@ import pytest
 
 import mechlti
 from mechlti import (
-    coulomb,
-    discrete,
-    elements,
-    harmonic,
-    identify,
+    first_order,
     instruments,
     periodic,
     plotting,
-    records,
     sdof,
     systems,
 )
@@ -59,14 +54,12 @@ def test_plotting_leaves_global_state_alone():
     assert {k: v for k, v in matplotlib.rcParams.items() if k != "backend"} == before
 
 
-PUBLIC = [getattr(sdof, n) for n in sdof.__all__ if inspect.isfunction(getattr(sdof, n))]
-PUBLIC += [getattr(identify, n) for n in identify.__all__ if inspect.isfunction(getattr(identify, n))]
-PUBLIC += [getattr(harmonic, n) for n in harmonic.__all__ if inspect.isfunction(getattr(harmonic, n))]
 from mechlti import lagrange, models  # noqa: E402  (sympy; the purity test runs apart)
 
-for module in (instruments, discrete, periodic, coulomb, records, elements, lagrange, models):
-    PUBLIC += [getattr(module, n) for n in module.__all__ if inspect.isfunction(getattr(module, n))]
-PUBLIC += [getattr(plotting, n) for n in plotting.__all__]
+MODULES = [getattr(mechlti, n) for n in mechlti.__all__ if inspect.ismodule(getattr(mechlti, n))]
+MODULES += [lagrange, models, plotting]
+PUBLIC = [getattr(module, n) for module in MODULES for n in module.__all__
+          if inspect.isfunction(getattr(module, n))]
 for cls in (systems.SecondOrderSystem, systems.FirstOrderSystem, systems.MultiDofSystem,
             instruments.Accelerometer, instruments.Seismograph, instruments.VelocityMeter,
             instruments._Instrument, periodic.FourierCoefficients, lagrange.LagrangeModel,
@@ -100,8 +93,9 @@ def test_every_parameter_documented_with_unit(func):
             assert text.endswith("]"), f"{func.__qualname__}: {name!r} lacks its [unit]"
 
 
-def test_sdof_docstrings_cite_equations():
-    for name in sdof.__all__:
-        obj = getattr(sdof, name)
+@pytest.mark.parametrize("module", [sdof, first_order], ids=lambda m: m.__name__)
+def test_closed_form_docstrings_cite_equations(module):
+    for name in module.__all__:
+        obj = getattr(module, name)
         if inspect.isfunction(obj) and name != "step_metrics":
             assert re.search(r"Eqs?\. ?2\.\d+|Ex(ample)?\. ?2\.\d", obj.__doc__), name

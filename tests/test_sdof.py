@@ -15,7 +15,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy import integrate, linalg
 
-from mechlti import sdof
+from mechlti import first_order, sdof
 
 TOL = 1e-12  # the target against 50-digit mpmath
 
@@ -186,22 +186,6 @@ def test_against_control_forced(ct, zeta):
         sys, t, U=f).outputs[0], atol=1e-12)
 
 
-@pytest.mark.parametrize("a", [0.4, 2.0, -0.3])
-def test_first_order_against_control(ct, a):
-    t = np.linspace(0.0, 6.0, 601)
-    G = ct.ss([[-a]], [[1.0]], [[1.0]], [[0.0]])
-    np.testing.assert_allclose(sdof.first_order_impulse_response(a, t),
-                               ct.impulse_response(G, t).outputs, rtol=1e-12, atol=1e-13)
-    np.testing.assert_allclose(sdof.first_order_step_response(a, t),
-                               ct.step_response(G, t).outputs, rtol=1e-12, atol=1e-13)
-    np.testing.assert_allclose(sdof.first_order_ramp_response(a, t),
-                               ct.forced_response(G, t, U=t).outputs, rtol=1e-12, atol=1e-13)
-    f = np.cos(2 * t)
-    np.testing.assert_allclose(sdof.first_order_total_response(a, t, f, 2.0),
-                               ct.forced_response(G, t, U=f, X0=2.0).outputs, rtol=1e-12,
-                               atol=1e-13)
-
-
 # ---------------------------------------------------------------------------------------
 # golden values (ch2-time-response catalog §7, computed from the closed forms and
 # verified there against expm and python-control; printed to 10 decimals -> atol 5e-11)
@@ -246,7 +230,7 @@ def test_doublet_is_not_the_book_form():
     assert slope == pytest.approx(-2 * zeta * wn, rel=1e-5)
 
 
-def test_golden_critical_overdamped_undamped_first_order():
+def test_golden_critical_overdamped_undamped():
     assert sdof.impulse_response(2, 1, 1) == pytest.approx(0.1353352832, abs=5e-11)
     assert sdof.step_response(2, 1, 1) == pytest.approx(0.1484985376, abs=5e-11)
     # Eq. 2.82 as printed gives 0 here (erratum E2); the corrected form gives 0.0677
@@ -261,12 +245,6 @@ def test_golden_critical_overdamped_undamped_first_order():
     assert sdof.step_response(2.5, 0, 1) == pytest.approx(0.2881829785, abs=5e-11)
     assert sdof.ramp_response(2.5, 0, 1) == pytest.approx(0.1216977828, abs=5e-11)
     assert sdof.doublet_response(2.5, 0, 1) == pytest.approx(-0.8011436155, abs=5e-11)
-    assert sdof.first_order_impulse_response(0.4, 1) == pytest.approx(0.6703200460, abs=5e-11)
-    assert sdof.first_order_step_response(0.4, 1) == pytest.approx(0.8241998849, abs=5e-11)
-    assert sdof.first_order_ramp_response(0.4, 1) == pytest.approx(0.4395002877, abs=5e-11)
-    assert sdof.first_order_step_response(0.4, 5) == pytest.approx(2.1616617919, abs=5e-11)
-    # Eq. 2.62 as extracted, r/a - (1 - e^{-at})/a, would give 10.34 here (erratum E4)
-    assert sdof.first_order_ramp_response(0.4, 5) == pytest.approx(7.0958455202, abs=5e-11)
 
 
 @pytest.mark.parametrize("zeta, expected", [(0.2, 0.2527647), (1.0, 0.1457732), (2.5, 0.1457166)])
@@ -274,11 +252,6 @@ def test_golden_total_response_callable(zeta, expected):
     # catalog §3.11: f = sin 3t + 0.5, x0 = 0.3, v0 = -1.2, wn = 2, at t = 3.7 (7 decimals)
     x = sdof.total_response(2.0, zeta, 3.7, lambda s: np.sin(3 * s) + 0.5, 0.3, -1.2)
     assert x == pytest.approx(expected, abs=5e-8)
-
-
-def test_golden_first_order_total_response():
-    x = sdof.first_order_total_response(0.7, 3.7, lambda s: np.sin(3 * s) + 0.5, 2.0)
-    assert x == pytest.approx(0.7281442, abs=5e-8)
 
 
 def test_callable_total_response_matches_exact_solution():
@@ -354,8 +327,8 @@ def test_causal_and_initial_values():
         np.testing.assert_array_equal(sdof.free_response(2, zeta, t, 0.5, 1.0), [0, 0, 0.5])
         np.testing.assert_allclose(sdof.free_response(2, zeta, t, 0.5, 1.0, derivative=1),
                                    [0, 0, 1.0], rtol=0, atol=2.3e-16)
-    np.testing.assert_array_equal(sdof.first_order_impulse_response(0.5, t), [0, 0, 1])
-    np.testing.assert_array_equal(sdof.first_order_step_response(0.5, t), [0, 0, 0])
+    np.testing.assert_array_equal(first_order.impulse_response(0.5, t), [0, 0, 1])
+    np.testing.assert_array_equal(first_order.step_response(0.5, t), [0, 0, 0])
     np.testing.assert_array_equal(sdof.transition_matrix(2.0, 0.3, 0.0), np.eye(2))
 
 
@@ -374,17 +347,17 @@ def test_no_overflow_for_heavy_damping_and_long_times():
 
 def test_first_order_edge_rates():
     t = np.array([0.0, 1e-8, 1.0, 5.0])
-    np.testing.assert_allclose(sdof.first_order_step_response(0.0, t), t, rtol=1e-15)
-    np.testing.assert_allclose(sdof.first_order_ramp_response(0.0, t), t * t / 2, rtol=1e-15)
+    np.testing.assert_allclose(first_order.step_response(0.0, t), t, rtol=1e-15)
+    np.testing.assert_allclose(first_order.ramp_response(0.0, t), t * t / 2, rtol=1e-15)
     # tiny a t keeps full relative accuracy
     a = 1e-9
-    assert sdof.first_order_step_response(a, 2.0) == pytest.approx(
+    assert first_order.step_response(a, 2.0) == pytest.approx(
         float(-mp.expm1(-mp.mpf(a) * 2) / a), rel=1e-15)
     with mp.workdps(40):
         ref = (mp.mpf(2) * a - 1 + mp.exp(-mp.mpf(a) * 2)) / mp.mpf(a) ** 2
-    assert sdof.first_order_ramp_response(a, 2.0) == pytest.approx(float(ref), rel=1e-14)
+    assert first_order.ramp_response(a, 2.0) == pytest.approx(float(ref), rel=1e-14)
     # unstable: grows
-    assert sdof.first_order_free_response(-0.5, 2.0, 1.0) == pytest.approx(np.e, rel=1e-15)
+    assert first_order.free_response(-0.5, 2.0, 1.0) == pytest.approx(np.e, rel=1e-15)
 
 
 # ---------------------------------------------------------------------------------------
@@ -396,8 +369,8 @@ def test_scalar_in_float_out():
     for func in FUNC.values():
         assert type(func(2.0, 0.5, 1.0)) is float
     assert type(sdof.free_response(2, 0.5, 1, 1, 0)) is float
-    assert type(sdof.first_order_step_response(1, 1)) is float
-    assert type(sdof.first_order_free_response(1, 1, 1)) is float
+    assert type(first_order.step_response(1, 1)) is float
+    assert type(first_order.free_response(1, 1, 1)) is float
     assert type(sdof.pulse_response(2, 0.5, 1.0, 0.3)) is float
     assert sdof.transition_matrix(2, 0.5, 1).shape == (2, 2)
 
@@ -466,8 +439,8 @@ def test_sampled_inputs_are_exact_for_piecewise_linear():
     tn = np.sort(np.concatenate([[0.0], np.random.default_rng(0).uniform(0, 6, 300)]))
     np.testing.assert_allclose(sdof.zero_state_response(2, 0.3, tn, tn),
                                sdof.ramp_response(2, 0.3, tn), rtol=0, atol=1e-13)
-    np.testing.assert_allclose(sdof.first_order_zero_state_response(0.4, tn, np.ones_like(tn)),
-                               sdof.first_order_step_response(0.4, tn), rtol=1e-13)
+    np.testing.assert_allclose(first_order.zero_state_response(0.4, tn, np.ones_like(tn)),
+                               first_order.step_response(0.4, tn), rtol=1e-13)
 
 
 def test_sampled_convolution_converges_to_callable():
