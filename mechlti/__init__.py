@@ -40,7 +40,19 @@ Importing mechlti imports numpy and scipy only: python-control and matplotlib lo
 when a function needs them, sympy never at import.
 """
 
-from . import coulomb, damping, discrete, elements, first_order, harmonic, identify, instruments, periodic, records, sdof
+from . import (
+    coulomb,
+    damping,
+    discrete,
+    elements,
+    first_order,
+    harmonic,
+    identify,
+    instruments,
+    periodic,
+    records,
+    sdof,
+)
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __version__ = "0.1.0"

@@ -130,12 +130,11 @@ def _build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _fmt(value: float, unit: str = "") -> str:
-    if math.isinf(value):
-        return "inf (none)"
-    if math.isnan(value):
-        return "n/a"
-    return f"{value:.6g}{(' ' + unit) if unit else ''}"
+def _print_result(result, plot=None) -> None:
+    """Print a result's table, and where the plot went."""
+    print(result)
+    if plot is not None:
+        print(f"plot written to  {plot}")
 
 
 def _sdof(args) -> int:
@@ -144,45 +143,17 @@ def _sdof(args) -> int:
     if args.plot is not None:
         _check_png_target(args.plot)
     system = SecondOrderSystem(args.mass, args.damping, args.stiffness)
-    metrics = system.step_metrics()
-    result = {
-        "mass": system.mass, "damping": system.damping, "stiffness": system.stiffness,
-        "natural_frequency": system.natural_frequency, "damping_ratio": system.damping_ratio,
-        "damped_frequency": system.damped_frequency, "regime": system.regime,
-        "logarithmic_decrement": system.logarithmic_decrement,
-        "step": metrics.to_dict(),
-    }
+    summary = system.summary()
     if args.plot is not None:
         from .plotting import plot_time_responses, save_figure
 
         lines = plot_time_responses(system)
         save_figure(lines["free"].figure, args.plot)
     if args.json:
-        print(json.dumps(_json_safe(result), indent=2))
+        print(json.dumps(_json_safe(summary.to_dict()), indent=2))
         return 0
-    rows = [
-        ("natural frequency", _fmt(system.natural_frequency, "rad/s")),
-        ("damping ratio", _fmt(system.damping_ratio)),
-        ("damped frequency", _fmt(system.damped_frequency, "rad/s")),
-        ("regime", system.regime),
-        ("logarithmic decrement", _fmt(system.logarithmic_decrement)),
-        ("step: final value", _fmt(metrics.final_value, "m/N")),
-        ("step: rise time 10-90 %", _fmt(metrics.rise_time, "s")),
-        ("step: peak time", _fmt(metrics.peak_time, "s")),
-        ("step: overshoot", _fmt(metrics.overshoot, "%")),
-        ("step: settling time 2 %", _fmt(metrics.settling_time, "s")),
-    ]
-    _print_table(rows, args.plot)
+    _print_result(summary, args.plot)
     return 0
-
-
-def _print_table(rows, plot=None) -> None:
-    """Print (label, text) rows aligned, and where the plot went."""
-    if plot is not None:
-        rows = [*rows, ("plot written to", plot)]
-    width = max(len(label) for label, _ in rows)
-    for label, text in rows:
-        print(f"{label:<{width}}  {text}")
 
 
 def _design(args) -> int:
@@ -211,21 +182,10 @@ def _design(args) -> int:
         from .plotting import plot_design, save_figure
 
         save_figure(plot_design(design)["magnitude"].figure, args.plot)
-    data = design.to_dict()
     if args.json:
-        print(json.dumps(_json_safe(data), indent=2))
+        print(json.dumps(_json_safe(design.to_dict()), indent=2))
         return 0
-    units = {"natural_frequency": "rad/s", "excitation_frequency": "rad/s", "mass": "kg",
-             "stiffness": "N/m", "damping": "N s/m", "static_deflection": "m",
-             "phase_error": "rad", "worst_phase_error": "rad"}
-    rows = [(k.replace("_", " "), v, units.get(k, "")) for k, v in data.items() if k != "band"]
-    if "band" in data:
-        b = data["band"]
-        rows.append(("usable band", f"{_fmt(b['low'], 'rad/s')} to {_fmt(b['high'], 'rad/s')} "
-                                    f"(r = {_fmt(b['low_ratio'])} to {_fmt(b['high_ratio'])})", ""))
-    _print_table([(label, _fmt(value, unit) if isinstance(value, float)
-                   else ("n/a" if value is None else value)) for label, value, unit in rows],
-                 args.plot)
+    _print_result(design, args.plot)
     return 0
 
 
@@ -266,7 +226,7 @@ def _identify(args) -> int:
         elif args.plot is not None:
             raise ValueError("--plot needs a complex FRF (real and imaginary parts)")
     if args.json:
-        data = {k: (v.to_dict() if hasattr(v, "to_dict") else v) for k, v in out.items()}
+        data = {k: (v if isinstance(v, str) else v.to_dict()) for k, v in out.items()}
         print(json.dumps(_json_safe(data), indent=2))
         return 0
     for key, value in out.items():

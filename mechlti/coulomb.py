@@ -14,10 +14,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from . import _validation as _v
+from ._result import Result
 
 __all__ = [
     "CoulombResponse",
@@ -28,7 +30,7 @@ __all__ = [
 
 
 @dataclass(frozen=True)
-class CoulombResponse:
+class CoulombResponse(Result):
     """Response of the mass-spring with Coulomb friction.
 
     Attributes
@@ -60,6 +62,8 @@ class CoulombResponse:
     final_position: float
     stop_time: float
 
+    _units = {"final_position": "m", "stop_time": "s"}
+
 
 def _parameters(mass, stiffness, friction_force, x0, v0):
     m = _v.scalar(mass, "mass", _v.positive)
@@ -71,7 +75,19 @@ def _parameters(mass, stiffness, friction_force, x0, v0):
 _MAX_HALF_CYCLES = 10_000_000
 
 
-def _segments(m, k, fr, x0, v0):
+class _Motion(NamedTuple):
+    """The half cycles of a Coulomb-damped motion and where it ends."""
+
+    natural_frequency: float
+    stick_half_width: float  # friction_force / stiffness
+    segments: list  # (start time, start x, start v, centre) of each half cycle
+    stops: np.ndarray
+    stop_times: np.ndarray
+    end_time: float
+    end_position: float
+
+
+def _segments(m, k, fr, x0, v0) -> _Motion:
     """Half cycles: (start time, start x, start v, centre), then the final rest."""
     wn = math.sqrt(k / m)
     delta = fr / k
@@ -108,7 +124,7 @@ def _segments(m, k, fr, x0, v0):
         if len(stops) > _MAX_HALF_CYCLES:
             raise ValueError("friction_force is too small for the motion to stop within "
                              f"{_MAX_HALF_CYCLES} half cycles")
-    return wn, delta, segments, np.array(stops), np.array(times), t, x
+    return _Motion(wn, delta, segments, np.array(stops), np.array(times), t, x)
 
 
 def coulomb_response(mass, stiffness, friction_force, t, x0, v0=0.0) -> CoulombResponse:
@@ -158,7 +174,10 @@ def coulomb_response(mass, stiffness, friction_force, t, x0, v0=0.0) -> CoulombR
     """
     m, k, fr, x0, v0 = _parameters(mass, stiffness, friction_force, x0, v0)
     t0 = _v.real(t, "t")
-    wn, delta, segments, stops, times, t_end, x_end = _segments(m, k, fr, x0, v0)
+    motion = _segments(m, k, fr, x0, v0)
+    wn, segments, stops, times = (motion.natural_frequency, motion.segments, motion.stops,
+                                  motion.stop_times)
+    t_end, x_end = motion.end_time, motion.end_position
     x = np.full(t0.shape, x0, dtype=float)
     v = np.full(t0.shape, v0 if segments else 0.0, dtype=float)
     if segments:
@@ -216,7 +235,8 @@ def coulomb_rest_positions(mass, stiffness, friction_force, x0, v0=0.0):
     m, k, fr, x0, v0 = _parameters(mass, stiffness, friction_force, x0, v0)
     if fr == 0.0:
         raise ValueError("friction_force must be > 0 for the motion to stop; got 0.0")
-    _, _, _, stops, times, _, _ = _segments(m, k, fr, x0, v0)
+    motion = _segments(m, k, fr, x0, v0)
+    stops, times = motion.stops, motion.stop_times
     return stops, times
 
 

@@ -18,13 +18,14 @@ what ``control.sample_system(..., method="zoh")`` computes.)
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import numpy as np
 from scipy import linalg, signal
 
 from . import _validation as _v
 from . import first_order, sdof
+from ._result import Result
 from .damping import fastest_rate
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
@@ -147,7 +148,7 @@ def zoh_ss(system, sampling_time, *, name: str | None = None):
 
 
 @dataclass(frozen=True)
-class C2DComparison:
+class C2DComparison(Result):
     """Largest differences between mechlti's ZOH matrices and python-control's and scipy's.
 
     ``*_abs`` is the largest absolute difference of the entries; ``*_rel`` the same divided
@@ -164,20 +165,15 @@ class C2DComparison:
     gamma_scipy_abs: float
     gamma_scipy_rel: float
 
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-    def __str__(self) -> str:
-        rows = [("control.sample_system", self.phi_control_abs, self.phi_control_rel,
-                 self.gamma_control_abs, self.gamma_control_rel),
-                ("scipy.signal.cont2discrete", self.phi_scipy_abs, self.phi_scipy_rel,
-                 self.gamma_scipy_abs, self.gamma_scipy_rel)]
-        out = [f"ZOH with T = {self.sampling_time:g} s: mechlti against",
-               f"  {'':<28}" + "".join(f"{h:>11}" for h in ("Phi abs", "Phi rel", "Gamma abs",
-                                                            "Gamma rel"))]
-        for name, *vals in rows:
-            out.append(f"  {name:<28}" + "".join(f"{v:>11.1e}" for v in vals))
-        return "\n".join(out)
+    _units = {"sampling_time": "s"}
+    _labels = {"phi_control_abs": "Phi vs control.sample_system, abs",
+               "phi_control_rel": "Phi vs control.sample_system, rel",
+               "gamma_control_abs": "Gamma vs control.sample_system, abs",
+               "gamma_control_rel": "Gamma vs control.sample_system, rel",
+               "phi_scipy_abs": "Phi vs scipy.signal.cont2discrete, abs",
+               "phi_scipy_rel": "Phi vs scipy.signal.cont2discrete, rel",
+               "gamma_scipy_abs": "Gamma vs scipy.signal.cont2discrete, abs",
+               "gamma_scipy_rel": "Gamma vs scipy.signal.cont2discrete, rel"}
 
 
 def compare_c2d(system, sampling_time) -> C2DComparison:

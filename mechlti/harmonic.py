@@ -12,12 +12,14 @@ step and ramp responses of :mod:`mechlti.sdof` (times the input amplitude).
 
 from __future__ import annotations
 
-from typing import Literal, NamedTuple, get_args
+from dataclasses import dataclass
+from typing import Literal, get_args
 
 import numpy as np
 
 from . import _validation as _v
 from . import sdof
+from ._result import Result
 
 __all__ = [
     "magnification_factor",
@@ -204,8 +206,9 @@ def transmissibility_phase(frequency_ratio, damping_ratio):
     return _v.finish(out, r0, z0)
 
 
-class Resonance(NamedTuple):
-    """Peak of the magnification factor."""
+@dataclass(frozen=True)
+class Resonance(Result):
+    """Peak of the magnification factor (floats, or arrays shaped like the damping ratio)."""
 
     frequency_ratio: float
     magnification: float
@@ -247,8 +250,10 @@ def resonance(damping_ratio) -> Resonance:
     return Resonance(_v.finish(ratio, z0), _v.finish(mag, z0))
 
 
-class HalfPower(NamedTuple):
-    """Half-power points of the magnification factor, in frequency ratios."""
+@dataclass(frozen=True)
+class HalfPower(Result):
+    """Half-power points of the magnification factor, in frequency ratios (floats, or arrays
+    shaped like the damping ratio)."""
 
     lower: float
     upper: float

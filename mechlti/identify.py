@@ -10,13 +10,14 @@ from frequency-response functions by half-power points or by a least-squares fit
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Literal, get_args
 
 import numpy as np
 from scipy import optimize
 
 from . import _validation as _v
+from ._result import Result
 from .damping import damping_ratio_from_decrement
 from .damping import regime as damping_regime
 
@@ -42,29 +43,8 @@ _TWO_PI = 2.0 * np.pi
 # ----------------------------------------------------------------------------------------
 
 
-class _Result:
-    """Readable str and to_dict for the frozen result dataclasses."""
-
-    _units: dict = {}
-
-    def to_dict(self) -> dict:
-        return {k: (v.tolist() if isinstance(v, np.ndarray) else v)
-                for k, v in asdict(self).items()}
-
-    def __str__(self) -> str:
-        rows = []
-        for k, v in self.to_dict().items():
-            if isinstance(v, list):
-                continue
-            unit = self._units.get(k, "")
-            text = f"{v:.6g}" if isinstance(v, float) else str(v)
-            rows.append((k.replace("_", " "), f"{text} {unit}".rstrip()))
-        width = max(len(k) for k, _ in rows)
-        return "\n".join(f"{k:<{width}}  {v}" for k, v in rows)
-
-
 @dataclass(frozen=True)
-class DecrementFit(_Result):
+class DecrementFit(Result):
     """Logarithmic decrement of a free-decay record, and what follows from it.
 
     ``*_std`` are one-standard-deviation uncertainties from the scatter of the peaks about
@@ -87,7 +67,7 @@ class DecrementFit(_Result):
 
 
 @dataclass(frozen=True)
-class FreeDecayFit(_Result):
+class FreeDecayFit(Result):
     """Least-squares fit of the closed-form free response (plus an offset) to a record."""
 
     natural_frequency: float
@@ -119,7 +99,7 @@ class FreeDecayFit(_Result):
 
 
 @dataclass(frozen=True)
-class HalfPowerResult(_Result):
+class HalfPowerResult(Result):
     """Natural frequency and damping ratio from the half-power points of an FRF."""
 
     natural_frequency: float
@@ -136,7 +116,7 @@ class HalfPowerResult(_Result):
 
 
 @dataclass(frozen=True)
-class FRFFit(_Result):
+class FRFFit(Result):
     """Least-squares fit of a single-dof FRF to complex data."""
 
     natural_frequency: float
@@ -148,11 +128,6 @@ class FRFFit(_Result):
     samples: int
 
     _units = {"natural_frequency": "rad/s"}
-
-    def to_dict(self) -> dict:
-        d = super().to_dict()
-        d["modal_constant"] = {"real": self.modal_constant.real, "imag": self.modal_constant.imag}
-        return d
 
     def model(self, frequency):
         """The fitted FRF at angular frequencies [rad/s]

@@ -24,13 +24,14 @@ qualitative rules; they are derived here from those factors and say so.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import numpy as np
 from scipy import optimize
 
 from . import _validation as _v
 from . import harmonic
+from ._result import Result, format_value
 
 __all__ = [
     "Accelerometer",
@@ -125,7 +126,7 @@ def _band_pass_half_width(zeta: float, eps: float, phase: float | None):
 
 
 @dataclass(frozen=True)
-class Band:
+class Band(Result):
     """A frequency band [rad/s], with the matching frequency ratios."""
 
     low: float
@@ -133,8 +134,11 @@ class Band:
     low_ratio: float
     high_ratio: float
 
-    def to_dict(self) -> dict:
-        return asdict(self)
+    _units = {"low": "rad/s", "high": "rad/s"}
+
+    def _inline(self) -> str:
+        return (f"{format_value(self.low, 'rad/s')} to {format_value(self.high, 'rad/s')} "
+                f"(r = {format_value(self.low_ratio)} to {format_value(self.high_ratio)})")
 
 
 class _Instrument:
@@ -399,7 +403,7 @@ class VelocityMeter(_Instrument):
 
 
 @dataclass(frozen=True)
-class InstrumentDesign:
+class InstrumentDesign(Result):
     """An instrument designed to a specification (SI units, frequencies in rad/s).
 
     ``mass``, ``stiffness`` and ``damping`` are ``None`` unless a mass was given.
@@ -419,17 +423,16 @@ class InstrumentDesign:
     stiffness: float | None = None
     damping: float | None = None
 
+    _units = {"natural_frequency": "rad/s", "phase_error": "rad", "worst_phase_error": "rad",
+              "mass": "kg", "stiffness": "N/m", "damping": "N s/m"}
+    _labels = {"band": "usable band"}
+
     @property
     def instrument(self):
         """The designed instrument object."""
         cls = {"accelerometer": Accelerometer, "seismograph": Seismograph,
                "velocity meter": VelocityMeter}[self.kind]
         return cls(self.natural_frequency, self.damping_ratio)
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["band"] = self.band.to_dict()
-        return d
 
 
 def _worst_errors(inst: _Instrument, band: Band, samples: int = 20001):
@@ -644,7 +647,7 @@ def design_velocity_meter(min_frequency, max_frequency, amplitude_error, *, damp
 
 
 @dataclass(frozen=True)
-class IsolatorDesign:
+class IsolatorDesign(Result):
     """A vibration isolator (SI units, frequencies in rad/s)."""
 
     excitation_frequency: float
@@ -659,14 +662,14 @@ class IsolatorDesign:
     transmissibility: float
     resonant_transmissibility: float
 
+    _units = {"excitation_frequency": "rad/s", "mass": "kg", "natural_frequency": "rad/s",
+              "stiffness": "N/m", "damping": "N s/m", "static_deflection": "m"}
+
     def system(self):
         """The isolated mass as a :class:`mechlti.SecondOrderSystem`."""
         from .systems import SecondOrderSystem
 
         return SecondOrderSystem(self.mass, self.damping, self.stiffness)
-
-    def to_dict(self) -> dict:
-        return asdict(self)
 
 
 def design_isolator(excitation_frequency, max_transmissibility, mass, *,

@@ -36,6 +36,8 @@ from functools import cached_property
 import numpy as np
 import sympy as sp
 
+from ._result import Result
+
 __all__ = ["LagrangeModel", "LinearModel", "LinearSweep", "Equilibrium", "GeneralizedForces",
            "stability_class"]
 
@@ -85,7 +87,7 @@ def _name(f) -> str:
 
 
 @dataclass(frozen=True)
-class GeneralizedForces:
+class GeneralizedForces(Result):
     r"""The parts of the book's governing equation :math:`m\ddot q + h = \phi_p + \phi_m +
     \phi_f + \phi_d` (Eqs. 1.36 to 1.39), one entry per coordinate (sympy matrices).
 
@@ -109,7 +111,7 @@ class GeneralizedForces:
 
 
 @dataclass(frozen=True)
-class LinearModel:
+class LinearModel(Result):
     r"""Linear model about an equilibrium,
     :math:`\mathbf M\delta\ddot{\mathbf q} + \mathbf C\delta\dot{\mathbf q} + \mathbf K\delta\mathbf q
     = \mathbf E\,\delta\mathbf w` (Eq. 1.53; SI units of the coordinates).
@@ -259,7 +261,7 @@ class LinearModel:
 
 
 @dataclass(frozen=True)
-class LinearSweep:
+class LinearSweep(Result):
     """Linear models over a sweep of parameter values: arrays of shape (..., n, n) and
     (..., n, p), broadcast over the parameter arrays."""
 
@@ -291,7 +293,7 @@ class LinearSweep:
 
 
 @dataclass(frozen=True)
-class Equilibrium:
+class Equilibrium(Result):
     """An equilibrium state :math:`\\dot{\\mathbf q} = 0` (Eq. 1.46).
 
     ``coordinates`` maps each coordinate's name to its value (a float, or a sympy

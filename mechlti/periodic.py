@@ -17,6 +17,7 @@ from scipy import integrate
 
 from . import _validation as _v
 from . import first_order, harmonic
+from ._result import Result
 from .systems import FirstOrderSystem, SecondOrderSystem
 
 __all__ = [
@@ -34,7 +35,7 @@ Convention = Literal["dft", "book"]
 
 
 @dataclass(frozen=True)
-class FourierCoefficients:
+class FourierCoefficients(Result):
     """Coefficients of :math:`a_0 + \\sum_{k=1}^{K} a_k\\cos k\\omega_0 t + b_k\\sin k\\omega_0 t`.
 
     Attributes
@@ -57,6 +58,8 @@ class FourierCoefficients:
     b: np.ndarray
     period: float
     convention: str = "exact"
+
+    _units = {"period": "s"}
 
     @property
     def harmonics(self) -> int:
@@ -305,7 +308,7 @@ def rms(f, period=None):
 
 
 @dataclass(frozen=True)
-class PeriodicResponse:
+class PeriodicResponse(Result):
     r"""Steady-state response to a periodic input, harmonic by harmonic.
 
     Attributes

@@ -43,6 +43,7 @@ import numpy as np
 from scipy import integrate, optimize, special
 
 from . import _validation as _v
+from ._result import Result
 
 __all__ = [
     "transition_matrix",
@@ -855,7 +856,7 @@ def total_response(natural_frequency, damping_ratio, t, f, x0, v0, *, derivative
 
 
 @dataclass(frozen=True)
-class StepMetrics:
+class StepMetrics(Result):
     """Step-response figures of a second-order system, relative to the final value.
 
     Attributes
@@ -883,8 +884,8 @@ class StepMetrics:
     settling_time: float
     settling_band: float
 
-    def to_dict(self) -> dict:
-        return dict(self.__dict__)
+    _units = {"final_value": "s²", "rise_time": "s", "peak_time": "s", "overshoot": "%",
+              "settling_time": "s"}
 
 
 def step_metrics(natural_frequency, damping_ratio, *, settling_band: float = 0.02) -> StepMetrics:

@@ -10,15 +10,18 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Literal, get_args
 
 import numpy as np
 
 from . import _validation as _v
 from . import damping, first_order, sdof
+from ._result import Result
 from .damping import Regime
 
-__all__ = ["SecondOrderSystem", "FirstOrderSystem", "MultiDofSystem", "Output", "Regime"]
+__all__ = ["SecondOrderSystem", "FirstOrderSystem", "MultiDofSystem", "SystemSummary",
+           "ForceStepMetrics", "Output", "Regime"]
 
 Output = Literal["displacement", "velocity", "acceleration"]
 
@@ -62,6 +65,32 @@ def _siso_polynomials(system, what: str):
     den = np.where(np.abs(den) <= 1e-12 * scale, 0.0, den)
     num, den = np.trim_zeros(num, "f"), np.trim_zeros(den, "f")
     return num, den
+
+
+@dataclass(frozen=True)
+class ForceStepMetrics(sdof.StepMetrics):
+    """:class:`mechlti.sdof.StepMetrics` of a response to a step of force, final value 1/k."""
+
+    _units = {**sdof.StepMetrics._units, "final_value": "m/N"}
+
+
+@dataclass(frozen=True)
+class SystemSummary(Result):
+    """What :meth:`SecondOrderSystem.summary` reports (SI units, frequencies in rad/s)."""
+
+    mass: float
+    damping: float
+    stiffness: float
+    natural_frequency: float
+    damping_ratio: float
+    damped_frequency: float
+    regime: str
+    logarithmic_decrement: float
+    static_deflection: float
+    step: ForceStepMetrics
+
+    _units = {"mass": "kg", "damping": "N s/m", "stiffness": "N/m", "natural_frequency": "rad/s",
+              "damped_frequency": "rad/s", "static_deflection": "m"}
 
 
 class SecondOrderSystem:
@@ -496,7 +525,7 @@ class SecondOrderSystem:
         f = (lambda s: force(s) / m) if callable(force) else _v.real(force, "force") / m
         return sdof.total_response(*self._wz(), t, f, x0, v0, derivative=derivative)
 
-    def step_metrics(self, *, settling_band: float = 0.02) -> sdof.StepMetrics:
+    def step_metrics(self, *, settling_band: float = 0.02) -> ForceStepMetrics:
         """Step-response metrics, see :func:`mechlti.sdof.step_metrics`.
 
         Parameters
@@ -506,13 +535,45 @@ class SecondOrderSystem:
 
         Returns
         -------
-        StepMetrics
-            With ``final_value`` rescaled to the force input, 1/k [m/N]
+        ForceStepMetrics
+            The metrics of :func:`mechlti.sdof.step_metrics`, with ``final_value`` that of
+            the response to a unit step of force, 1/k [m/N]
         """
         metrics = sdof.step_metrics(*self._wz(), settling_band=settling_band)
         d = metrics.to_dict()
         d["final_value"] = 1.0 / self._stiffness
-        return sdof.StepMetrics(**d)
+        return ForceStepMetrics(**d)
+
+    def summary(self, *, settling_band: float = 0.02) -> SystemSummary:
+        """The system's parameters and what follows from them, as one result.
+
+        Parameters
+        ----------
+        settling_band : float, optional
+            Settling band of the step metrics, as a fraction of the final value [-]
+
+        Returns
+        -------
+        SystemSummary
+            Parameters, natural and damped frequencies, damping ratio, regime, decrement,
+            static deflection and the step metrics; ``str()`` prints them as a table.
+
+        Examples
+        --------
+        >>> print(SecondOrderSystem(1.0, 0.4, 4.0).summary())  # doctest: +ELLIPSIS
+        mass                     1 kg
+        damping                  0.4 N s/m
+        ...
+        step: overshoot          72.9248 %
+        ...
+        """
+        return SystemSummary(
+            mass=self._mass, damping=self._damping, stiffness=self._stiffness,
+            natural_frequency=self.natural_frequency, damping_ratio=self.damping_ratio,
+            damped_frequency=self.damped_frequency, regime=self.regime,
+            logarithmic_decrement=self.logarithmic_decrement,
+            static_deflection=self.static_deflection,
+            step=self.step_metrics(settling_band=settling_band))
 
 
 class FirstOrderSystem:

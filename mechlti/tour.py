@@ -16,6 +16,7 @@ import numpy as np
 from scipy import optimize
 
 from . import damping
+from ._result import Result
 from .systems import SecondOrderSystem
 
 __all__ = ["LandingGearStudy", "landing_gear_study", "run_tour"]
@@ -24,7 +25,7 @@ G = 9.81  # [m/s²], the book's value
 
 
 @dataclass(frozen=True)
-class LandingGearStudy:
+class LandingGearStudy(Result):
     """Results of the landing-gear study (Ex. 2.3.2); SI units."""
 
     system: SecondOrderSystem
@@ -35,6 +36,9 @@ class LandingGearStudy:
     peak_displacement: float
     peak_force: float
     peak_force_over_weight: float
+
+    _units = {"static_deflection": "m", "touchdown_velocity": "m/s", "peak_time": "s",
+              "peak_displacement": "m", "peak_force": "N"}
 
 
 def landing_gear_study(weight=1.0e6, damped_frequency_hz=1.0, peak_ratio=20.0,

@@ -1,0 +1,119 @@
+"""The one base of mechlti's result objects.
+
+Every public result is a frozen dataclass deriving from :class:`Result`. A subclass
+declares the unit of each field once, in ``_units``; the base gives it
+
+* ``to_dict()``: plain Python values (arrays become lists, complex numbers
+  ``{"real": ..., "imag": ...}``, nested results dictionaries), ready for ``json.dumps``
+  once the non-finite floats are encoded;
+* ``__str__``: an aligned two-column table, one row per scalar field, with units; a
+  nested result contributes its rows prefixed by the field's label, or one row when it
+  defines ``_inline``; an array field shows its shape.
+
+The model is python-control's single ``TimeResponseData``: one type, one way to print,
+one way to export. The command line prints ``str(result)`` and, with ``--json``,
+``to_dict()``.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass, fields
+from typing import Any, ClassVar
+
+import numpy as np
+
+__all__: list[str] = []  # private module
+
+
+def format_value(value: Any, unit: str = "") -> str:
+    """A value as the tables print it: six significant digits, then the unit."""
+    if value is None:
+        return "n/a"
+    if isinstance(value, (bool, np.bool_)):
+        return str(bool(value))
+    if isinstance(value, numbers.Integral):
+        text = str(int(value))
+    elif isinstance(value, numbers.Real):
+        v = float(value)
+        if math.isnan(v):
+            return "n/a"
+        text = "inf" if v == math.inf else "-inf" if v == -math.inf else f"{v:.6g}"
+    elif isinstance(value, numbers.Complex):
+        z = complex(value)
+        text = f"{z.real:.6g}{z.imag:+.6g}j"
+    else:
+        return str(value)
+    return f"{text} {unit}".rstrip()
+
+
+def plain(value: Any) -> Any:
+    """``value`` as plain Python data (lists, dicts, floats, ints, str, None)."""
+    if isinstance(value, Result):
+        return value.to_dict()
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind == "c":
+            return {"real": value.real.tolist(), "imag": value.imag.tolist()}
+        return value.tolist()
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    if isinstance(value, numbers.Real):
+        return float(value)
+    if isinstance(value, numbers.Complex):
+        z = complex(value)
+        return {"real": z.real, "imag": z.imag}
+    if isinstance(value, (list, tuple)):
+        return [plain(v) for v in value]
+    if isinstance(value, dict):
+        return {str(k): plain(v) for k, v in value.items()}
+    return value
+
+
+@dataclass(frozen=True)
+class Result:
+    """Base of the frozen result dataclasses: ``to_dict()`` and an aligned ``str``."""
+
+    # field name -> unit, printed after the value
+    _units: ClassVar[dict[str, str]] = {}
+    # field name -> label, where the label is not the name with spaces
+    _labels: ClassVar[dict[str, str]] = {}
+
+    def to_dict(self) -> dict:
+        """The fields as plain Python data (arrays as lists, complex as real and imag)."""
+        return {f.name: plain(getattr(self, f.name)) for f in fields(self)}
+
+    def _label(self, name: str) -> str:
+        return self._labels.get(name, name.replace("_", " "))
+
+    def _inline(self) -> str | None:
+        """One-line text used when this result is a field of another; None for rows."""
+        return None
+
+    def _rows(self) -> list[tuple[str, str]]:
+        rows = []
+        for f in fields(self):
+            value = getattr(self, f.name)
+            label = self._label(f.name)
+            if isinstance(value, Result):
+                inline = value._inline()
+                if inline is not None:
+                    rows.append((label, inline))
+                else:
+                    rows += [(f"{label}: {k}", v) for k, v in value._rows()]
+            elif isinstance(value, np.ndarray) and value.ndim > 0:
+                rows.append((label, f"array of shape {value.shape}"))
+            elif isinstance(value, (list, tuple, dict)):
+                rows.append((label, f"{type(value).__name__} of {len(value)} items"))
+            else:
+                rows.append((label, format_value(value, self._units.get(f.name, ""))))
+        return rows
+
+    def __str__(self) -> str:
+        rows = self._rows()
+        if not rows:
+            return type(self).__name__
+        width = max(len(k) for k, _ in rows)
+        return "\n".join(f"{k:<{width}}  {v}" for k, v in rows)
