@@ -27,7 +27,7 @@ print(f"rotor: k_E = {lin2.stiffness[0, 0]}, {lin2.stability}")
 
 t = np.linspace(0.0, 0.5, 501)
 r1 = ct.step_response(lin.ss(), t)  # omega steps to 1 rad/s
-r2 = ct.step_response(lin2.ss(outputs="states"), t)
+r2 = ct.step_response(lin2.ss(["displacement", "velocity"]), t)
 ax1, ax2 = new_axes(2, figsize=(6.4, 6.4))
 ax1.plot(t, r1.outputs.ravel(), label="elastic shaft: θ → ω c / k")
 ax1.set_ylabel("θ [rad]")

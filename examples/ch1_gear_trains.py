@@ -29,7 +29,7 @@ print("rack and pinion:", rack.equations_of_motion()[0], "= 0")
 
 lin = train.linearize({"theta": 0.0}, par)
 t = np.linspace(0.0, 30.0, 601)
-r = ct.initial_response(lin.ss(outputs="states"), t, [0.0, 5.0])
+r = ct.initial_response(lin.ss(["displacement", "velocity"]), t, [0.0, 5.0])
 print(f"spun at 5 rad/s, the arm stops at theta = {r.outputs[0, -1]:.3f} rad "
       f"({lin.stability})")
 ax1, ax2 = new_axes(2, figsize=(6.4, 6.4))

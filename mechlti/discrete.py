@@ -142,9 +142,8 @@ def zoh_ss(system, sampling_time, *, name: str | None = None):
 
     phi, gamma = zoh(system, sampling_time)
     sys = _continuous(system)
-    kw = {} if name is None else {"name": name}
     return ct.ss(phi, gamma, sys.C, sys.D, float(sampling_time), inputs=sys.input_labels,
-                 outputs=sys.output_labels, states=sys.state_labels, **kw)
+                 outputs=sys.output_labels, states=sys.state_labels, name=name)
 
 
 @dataclass(frozen=True)

@@ -31,7 +31,9 @@ from scipy import optimize
 
 from . import _validation as _v
 from . import harmonic
+from ._constants import G
 from ._result import Result, format_value
+from .systems import SecondOrderSystem
 
 __all__ = [
     "Accelerometer",
@@ -46,7 +48,6 @@ __all__ = [
     "design_isolator",
 ]
 
-G = 9.81  # [m/s²]
 
 
 def _fraction(value, name: str) -> float:
@@ -165,8 +166,6 @@ class _Instrument:
         stiffness : float
             Stiffness, > 0 [N/m]
         """
-        from .systems import SecondOrderSystem
-
         s = SecondOrderSystem(mass, damping, stiffness)
         return cls(s.natural_frequency, s.damping_ratio)
 
@@ -202,8 +201,8 @@ class _Instrument:
 
         wn, z = self._wn, self._zeta
         num = [1.0] + [0.0] * self._power
-        kw = {} if name is None else {"name": name}
-        return ct.tf(num, [1.0, 2 * z * wn, wn * wn], inputs=[self._input], outputs=["z"], **kw)
+        return ct.tf(num, [1.0, 2 * z * wn, wn * wn], inputs=[self._input], outputs=["z"],
+                     name=name)
 
     @property
     def nominal_gain(self) -> float:
@@ -234,7 +233,10 @@ class _Instrument:
         out = np.asarray(harmonic.phase_angle(r, self._zeta)) + self._power * np.pi / 2
         return _v.finish(out, r)
 
-    def _nominal_magnification(self) -> float:
+    @property
+    def nominal_magnification(self) -> float:
+        r"""The magnification :meth:`magnification` of a perfect reading: 1, or
+        :math:`1/(2\zeta)` at mid-band for the velocity meter [-]."""
         return 1.0
 
     def reading_error(self, frequency_ratio):
@@ -246,7 +248,7 @@ class _Instrument:
             :math:`\\omega/\\omega_n` [-]
         """
         m = np.asarray(self.magnification(frequency_ratio))
-        return _v.finish(m / self._nominal_magnification() - 1.0, np.asarray(frequency_ratio))
+        return _v.finish(m / self.nominal_magnification - 1.0, np.asarray(frequency_ratio))
 
     def _band_ratios(self, eps, phase):
         raise NotImplementedError
@@ -390,7 +392,9 @@ class VelocityMeter(_Instrument):
         """Mid-band sensitivity :math:`1/(2\\zeta\\omega_n)` [m/(m/s)]."""
         return 1.0 / (2.0 * self._zeta * self._wn)
 
-    def _nominal_magnification(self) -> float:
+    @property
+    def nominal_magnification(self) -> float:
+        r"""Mid-band magnification :math:`r\mu(1, \zeta) = 1/(2\zeta)` [-]."""
         return 1.0 / (2.0 * self._zeta)
 
     def _band_ratios(self, eps, phase):
@@ -459,7 +463,8 @@ def _make_design(kind, inst, band, eps, phase, mass):
     if mass is not None:
         m = _v.scalar(mass, "mass", _v.positive)
         wn, z = inst.natural_frequency, inst.damping_ratio
-        extra = {"mass": m, "stiffness": m * wn * wn, "damping": 2 * z * m * wn}
+        s = SecondOrderSystem.from_natural_frequency(wn, z, m)
+        extra = {"mass": m, "stiffness": s.stiffness, "damping": s.damping}
     return InstrumentDesign(kind, inst.natural_frequency, inst.damping_ratio, band, eps, phase,
                             amp, ph, **extra)
 
@@ -667,8 +672,6 @@ class IsolatorDesign(Result):
 
     def system(self):
         """The isolated mass as a :class:`mechlti.SecondOrderSystem`."""
-        from .systems import SecondOrderSystem
-
         return SecondOrderSystem(self.mass, self.damping, self.stiffness)
 
 
@@ -719,11 +722,12 @@ def design_isolator(excitation_frequency, max_transmissibility, mass, *,
     u = max(roots)
     r = math.sqrt(u)
     wn = w / r
+    mount = SecondOrderSystem.from_natural_frequency(wn, z, m)
     peak_r2 = (math.sqrt(1 + 8 * z2) - 1) / (4 * z2) if z > 0 else 1.0
     peak = float(harmonic.transmissibility(math.sqrt(peak_r2), z))
     return IsolatorDesign(
         excitation_frequency=w, max_transmissibility=T, mass=m, damping_ratio=z,
-        natural_frequency=wn, stiffness=m * wn * wn, damping=2 * z * m * wn,
+        natural_frequency=wn, stiffness=mount.stiffness, damping=mount.damping,
         static_deflection=G / (wn * wn), frequency_ratio=r,
         transmissibility=float(harmonic.transmissibility(r, z)),
         resonant_transmissibility=peak,

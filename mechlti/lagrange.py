@@ -160,16 +160,14 @@ class LinearModel(Result):
         return not np.any(self.mass)
 
     def _state_matrices(self):
-        n = self.n_dof
-        E = self.input_matrix if self.input_matrix.size else np.zeros((n, 0))
-        if self.first_order:
+        if self.first_order:  # C q' + K q = E w
+            E = self._inputs_matrix()
             return (-np.linalg.solve(self.damping, self.stiffness),
                     np.linalg.solve(self.damping, E))
-        Mi_K = np.linalg.solve(self.mass, self.stiffness)
-        Mi_C = np.linalg.solve(self.mass, self.damping)
-        A = np.block([[np.zeros((n, n)), np.eye(n)], [-Mi_K, -Mi_C]])
-        B = np.vstack([np.zeros((n, E.shape[1])), np.linalg.solve(self.mass, E)])
-        return A, B
+        return self.to_multidof_system().state_matrices()
+
+    def _inputs_matrix(self) -> np.ndarray:
+        return self.input_matrix if self.input_matrix.size else np.zeros((self.n_dof, 0))
 
     @property
     def stability(self) -> str:
@@ -204,60 +202,83 @@ class LinearModel(Result):
         return FirstOrderSystem.from_spring_damper(self.damping[0, 0], self.stiffness[0, 0])
 
     def to_multidof_system(self, input_matrix=None):
-        """The model as a :class:`mechlti.MultiDofSystem`.
+        """The model as a :class:`mechlti.MultiDofSystem`, with the coordinates' names.
 
         Parameters
         ----------
         input_matrix : array_like, optional
-            Input matrix E; the model's own by default [-]
+            Input matrix E; the model's own (named by its input channels) by default [-]
+
+        Notes
+        -----
+        The damping matrix of a linearization holds the dissipation's symmetric part and
+        the skew-symmetric gyroscopic part of a kinetic energy with rate-linear terms; they
+        become the ``damping`` and ``gyroscopic`` matrices of the system.
         """
         from .systems import MultiDofSystem
 
-        if input_matrix is None and self.input_matrix.size:
-            input_matrix = self.input_matrix
-        return MultiDofSystem(self.mass, self.damping, self.stiffness, input_matrix)
+        if self.first_order:
+            raise ValueError("a MultiDofSystem needs a positive definite mass matrix; this is a "
+                             "first-order model (zero mass)")
+        if input_matrix is None:
+            E, names = self._inputs_matrix(), list(self.input_names)
+        else:
+            E, names = input_matrix, None
+        C = np.asarray(self.damping, dtype=float)
+        coords = list(self.coordinate_names) or None
+        return MultiDofSystem(self.mass, 0.5 * (C + C.T), self.stiffness, E,
+                              gyroscopic=0.5 * (C - C.T), coordinates=coords, inputs=names)
 
-    def ss(self, inputs=None, outputs: str = "coordinates", name: str | None = None):
+    def ss(self, output="displacement", *, dofs=None, inputs=None, name: str | None = None):
         """The linear model as a python-control ``StateSpace`` with named signals.
 
         Parameters
         ----------
+        output : str or sequence of str, optional
+            ``"displacement"``, ``"velocity"``, ``"acceleration"`` or several, as in
+            :meth:`mechlti.MultiDofSystem.ss`; a first-order model has displacement only.
+        dofs : sequence of int or str, optional
+            Which coordinates to output, by index or name; all by default.
         inputs : sequence of str, optional
-            Input channels to keep, by name (``"tau"``, ``"u_ddot"``); all by default [-]
-        outputs : {"coordinates", "states"}, optional
-            The coordinates' perturbations, or every state [-]
+            Input channels to keep, by name (``"tau"``, ``"u_ddot"``); all by default.
         name : str, optional
-            System name [-]
+            System name.
 
         Returns
         -------
         control.StateSpace
-            States ``theta``, ``theta_dot``, ... (the coordinates' names); inputs as named;
-            outputs the coordinates (or the states).
+            Built by :meth:`mechlti.MultiDofSystem.ss` from :meth:`to_multidof_system`:
+            states ``theta``, ``theta_dot``, ... (the coordinates' names), outputs
+            ``theta``, ``theta_dot``, ``theta_ddot`` by kind, inputs the channels. A
+            first-order model has the states ``theta``, ... only.
         """
+        if not self.first_order:
+            return self.to_multidof_system().ss(output, dofs=dofs, inputs=inputs, name=name)
         import control as ct
 
+        from .systems import _labels, _outputs
+
+        if _outputs(output) != ("displacement",):
+            raise ValueError(f"output must be 'displacement' for a first-order model (its "
+                             f"states are the coordinates); got {output!r}")
+        coords = list(self.coordinate_names) or [f"x{i + 1}" for i in range(self.n_dof)]
+        idx = list(range(self.n_dof)) if dofs is None else [
+            coords.index(d) if isinstance(d, str) and d in coords else d for d in dofs]
+        if not all(isinstance(i, int) and 0 <= i < self.n_dof for i in idx) or not idx:
+            raise ValueError(f"dofs must be indices in [0, {self.n_dof}) or coordinate names; "
+                             f"got {dofs!r}")
         A, B = self._state_matrices()
         names = list(self.input_names)
-        keep = names if inputs is None else list(inputs)
+        keep = names if inputs is None else ([inputs] if isinstance(inputs, str) else list(inputs))
         for k in keep:
             if k not in names:
-                raise ValueError(f"inputs must name input channels of the model {names}; "
-                                 f"got {k!r}")
+                raise ValueError(f"inputs must name inputs of the system {names}; got {k!r}")
         B = B[:, [names.index(k) for k in keep]]
-        n = self.n_dof
-        coords = list(self.coordinate_names) or [f"q{i}" for i in range(n)]
-        states = coords if self.first_order else coords + [f"{c}_dot" for c in coords]
-        if outputs == "coordinates":
-            C, out = np.eye(len(states))[:n], coords
-        elif outputs == "states":
-            C, out = np.eye(len(states)), states
-        else:
-            raise ValueError(f"outputs must be 'coordinates' or 'states'; got {outputs!r}")
-        if not keep:  # python-control wants at least one input column
-            B, keep = np.zeros((len(states), 1)), ["none"]
-        return ct.ss(A, B, C, np.zeros((C.shape[0], B.shape[1])), states=states, inputs=keep,
-                     outputs=out, name=name)
+        if not keep:  # python-control needs an input column, as in MultiDofSystem.ss
+            B, keep = np.zeros((self.n_dof, 1)), ["none"]
+        C = np.eye(self.n_dof)[idx]
+        return ct.ss(A, B, C, np.zeros((len(idx), B.shape[1])), states=coords, inputs=keep,
+                     outputs=_labels([coords[i] for i in idx], ("displacement",)), name=name)
 
 
 @dataclass(frozen=True)

@@ -276,7 +276,7 @@ def plot_design(design, *, axes=None):
     if isinstance(design, InstrumentDesign):
         inst = design.instrument
         g = np.asarray(inst.magnification(w / wn))
-        nominal = inst._nominal_magnification()
+        nominal = inst.nominal_magnification
         ph = np.asarray(inst.phase(w / wn))
         (m_line,) = ax_m.plot(w, g / nominal)
         eps = design.amplitude_error

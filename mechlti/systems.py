@@ -4,6 +4,15 @@ The mathematics lives in :mod:`mechlti.sdof`; these classes hold the physical
 parameters, convert them to python-control objects with named signals, and call the
 closed forms with the right scaling. python-control is imported only when a method
 needs it, so that ``import mechlti`` stays light.
+
+**Signal names.** Every state-space model mechlti builds from mechanical parameters
+(:meth:`SecondOrderSystem.ss`, :meth:`MultiDofSystem.ss`, and
+:meth:`mechlti.lagrange.LinearModel.ss`, which goes through :class:`MultiDofSystem`) names
+its signals by one rule: for each coordinate ``q`` the states are ``q`` and ``q_dot``, and
+the outputs ``q`` (displacement), ``q_dot`` (velocity) and ``q_ddot`` (acceleration). The
+coordinate of a :class:`SecondOrderSystem` is ``x``; those of a :class:`MultiDofSystem` are
+``x1 .. xn`` unless named; a linear model's are its coordinates' names. Inputs are ``F``
+(``f`` for the normalised input), ``F1 .. Fm``, or the names given.
 """
 
 from __future__ import annotations
@@ -17,6 +26,7 @@ import numpy as np
 
 from . import _validation as _v
 from . import damping, first_order, sdof
+from ._constants import G
 from ._result import Result
 from .damping import Regime
 
@@ -25,7 +35,7 @@ __all__ = ["SecondOrderSystem", "FirstOrderSystem", "MultiDofSystem", "SystemSum
 
 Output = Literal["displacement", "velocity", "acceleration"]
 
-_SIGNAL = {"displacement": "x", "velocity": "v", "acceleration": "a"}
+_SUFFIX = {"displacement": "", "velocity": "_dot", "acceleration": "_ddot"}
 
 
 def _outputs(output) -> tuple[str, ...]:
@@ -39,6 +49,51 @@ def _outputs(output) -> tuple[str, ...]:
     if len(set(names)) != len(names):
         raise ValueError(f"output must not repeat a signal; got {names!r}")
     return names
+
+
+def _labels(coordinates, kinds) -> list[str]:
+    """Output names by the one rule: ``q``, ``q_dot``, ``q_ddot`` per coordinate."""
+    return [f"{q}{_SUFFIX[kind]}" for kind in kinds for q in coordinates]
+
+
+def _names(value, name: str, count: int, default: list[str]) -> list[str]:
+    """A list of ``count`` distinct signal names, or ``default``."""
+    if value is None:
+        return default
+    if isinstance(value, str):
+        value = [value]
+    try:
+        names = list(value)
+    except TypeError:
+        raise TypeError(f"{name} must be a sequence of {count} names; got "
+                        f"{type(value).__name__}") from None
+    if len(names) != count or not all(isinstance(n, str) and n for n in names):
+        raise ValueError(f"{name} must be {count} non-empty strings; got {names!r}")
+    if len(set(names)) != count:
+        raise ValueError(f"{name} must not repeat a name; got {names!r}")
+    return names
+
+
+def second_order_state_matrices(mass, damping, stiffness, input_matrix):
+    r"""(A, B) of :math:`\mathbf M\ddot{\mathbf q} + \mathbf C\dot{\mathbf q} + \mathbf K\mathbf q
+    = \mathbf E\mathbf u` in the state :math:`[\mathbf q, \dot{\mathbf q}]`.
+
+    The one builder of mechlti's second-order state-space models: M is factored once by
+    Cholesky (it must be symmetric positive definite), never inverted. No validation: the
+    callers (:class:`MultiDofSystem`) check the matrices.
+    """
+    from scipy import linalg
+
+    n = mass.shape[0]
+    cho = linalg.cho_factor(mass)
+    rhs = linalg.cho_solve(cho, np.hstack([stiffness, damping, input_matrix]))
+    A = np.zeros((2 * n, 2 * n))
+    A[:n, n:] = np.eye(n)
+    A[n:, :n] = -rhs[:, :n]
+    A[n:, n:] = -rhs[:, n:2 * n]
+    B = np.zeros((2 * n, input_matrix.shape[1]))
+    B[n:] = rhs[:, 2 * n:]
+    return A, B
 
 
 def _siso_polynomials(system, what: str):
@@ -247,7 +302,7 @@ class SecondOrderSystem:
     @property
     def static_deflection(self) -> float:
         """Deflection under the system's own weight, :math:`mg/k` with g = 9.81 [m]."""
-        return self._mass * 9.81 / self._stiffness
+        return self._mass * G / self._stiffness
 
     def __repr__(self) -> str:
         return (f"SecondOrderSystem(mass={self._mass!r}, damping={self._damping!r}, "
@@ -278,13 +333,13 @@ class SecondOrderSystem:
 
     def ss(self, output: Output | Sequence[Output] = "displacement", *,
            normalized: bool = False, name: str | None = None):
-        """State-space model with states ``x`` [m] and ``v`` [m/s]
+        """State-space model with states ``x`` [m] and ``x_dot`` [m/s]
 
         Parameters
         ----------
         output : str or sequence of str, optional
-            ``"displacement"`` (signal ``x``), ``"velocity"`` (``v``), ``"acceleration"``
-            (``a``), or a sequence of them for several outputs.
+            ``"displacement"`` (signal ``x``), ``"velocity"`` (``x_dot``),
+            ``"acceleration"`` (``x_ddot``), or a sequence of them for several outputs.
         normalized : bool, optional
             Take the book's input f = F/m (signal ``f``, [m/s²]) instead of the force
             (signal ``F``, [N]).
@@ -301,14 +356,13 @@ class SecondOrderSystem:
         --------
         >>> sys = SecondOrderSystem(1.0, 0.4, 4.0).ss(["displacement", "acceleration"])
         >>> sys.input_labels, sys.output_labels, sys.state_labels
-        (['F'], ['x', 'a'], ['x', 'v'])
+        (['F'], ['x', 'x_ddot'], ['x', 'x_dot'])
         """
         import control as ct
 
         names, A, B, C, D = self._matrices(output, normalized)
-        kw = {} if name is None else {"name": name}
         return ct.ss(A, B, C, D, inputs=["f" if normalized else "F"],
-                     outputs=[_SIGNAL[n] for n in names], states=["x", "v"], **kw)
+                     outputs=_labels(["x"], names), states=["x", "x_dot"], name=name)
 
     def tf(self, output: Output | Sequence[Output] = "displacement", *,
            normalized: bool = False, name: str | None = None):
@@ -334,7 +388,7 @@ class SecondOrderSystem:
         --------
         >>> g = SecondOrderSystem(1.0, 0.4, 4.0).tf("velocity")
         >>> g.input_labels, g.output_labels
-        (['F'], ['v'])
+        (['F'], ['x_dot'])
         >>> g.num[0][0], g.den[0][0]
         (array([1., 0.]), array([1. , 0.4, 4. ]))
         """
@@ -345,9 +399,8 @@ class SecondOrderSystem:
         den = [1.0, c / m, k / m] if normalized else [m, c, k]
         power = {"displacement": [1.0], "velocity": [1.0, 0.0], "acceleration": [1.0, 0.0, 0.0]}
         num = [[power[n]] for n in names]
-        kw = {} if name is None else {"name": name}
         return ct.tf(num, [[den] for _ in names], inputs=["f" if normalized else "F"],
-                     outputs=[_SIGNAL[n] for n in names], **kw)
+                     outputs=_labels(["x"], names), name=name)
 
     def transmissibility_tf(self, kind: Literal["force", "motion"] = "force", *,
                             name: str | None = None):
@@ -382,8 +435,7 @@ class SecondOrderSystem:
             raise ValueError(f"kind must be 'force' or 'motion'; got {kind!r}")
         m, c, k = self._mass, self._damping, self._stiffness
         io = {"force": (["F"], ["F_T"]), "motion": (["y"], ["x"])}[kind]
-        kw = {} if name is None else {"name": name}
-        return ct.tf([c, k], [m, c, k], inputs=io[0], outputs=io[1], **kw)
+        return ct.tf([c, k], [m, c, k], inputs=io[0], outputs=io[1], name=name)
 
     # ---- harmonic response (thin: see mechlti.harmonic) -----------------------------------
 
@@ -710,9 +762,8 @@ class FirstOrderSystem:
         """
         import control as ct
 
-        kw = {} if name is None else {"name": name}
         return ct.ss([[-self._rate]], [[self._gain]], [[1.0]], [[0.0]],
-                     inputs=["u"], outputs=["x"], states=["x"], **kw)
+                     inputs=["u"], outputs=["x"], states=["x"], name=name)
 
     def tf(self, *, name: str | None = None):
         """Transfer function :math:`b/(s + a)`.
@@ -728,8 +779,7 @@ class FirstOrderSystem:
         """
         import control as ct
 
-        kw = {} if name is None else {"name": name}
-        return ct.tf([self._gain], [1.0, self._rate], inputs=["u"], outputs=["x"], **kw)
+        return ct.tf([self._gain], [1.0, self._rate], inputs=["u"], outputs=["x"], name=name)
 
     def free_response(self, t, x0):
         """:math:`x_0 e^{-at}` (Eq. 2.8).
@@ -790,24 +840,39 @@ class FirstOrderSystem:
         return first_order.total_response(self._rate, t, f, x0)
 
 
-def _square_symmetric(value, name: str, n: int | None):
-    a = _v.real(value, name)
+def _matrix(value, name: str, n: int | None):
+    """A finite real square matrix (n x n when n is given), as a float array."""
+    if value is None:
+        raise TypeError(f"{name} must be a square matrix of real numbers; got None")
+    try:
+        a = _v.real(value, name)
+    except ValueError as exc:
+        if "finite" in str(exc):
+            raise
+        raise ValueError(f"{name} must be a square matrix of real numbers; got a ragged or "
+                         f"non-numeric sequence") from None
     if a.ndim == 0:
         a = a.reshape(1, 1)
-    if a.ndim != 2 or a.shape[0] != a.shape[1]:
-        raise ValueError(f"{name} must be a square matrix; got shape {a.shape}")
+    if a.ndim != 2 or a.shape[0] != a.shape[1] or a.shape[0] == 0:
+        raise ValueError(f"{name} must be a non-empty square matrix; got shape {a.shape}")
     if n is not None and a.shape[0] != n:
         raise ValueError(f"{name} must be {n} x {n}, the size of mass; got shape {a.shape}")
+    return a
+
+
+def _square_symmetric(value, name: str, n: int | None):
+    a = _matrix(value, name, n)
     scale = max(float(np.max(np.abs(a))), np.finfo(float).tiny)
     asym = float(np.max(np.abs(a - a.T)))
     if asym > 1e-12 * scale:
-        raise ValueError(f"{name} must be symmetric; got max |{name} - {name}.T| = {asym:.3g}")
+        raise ValueError(f"{name} must be symmetric; got max |{name} - {name}.T| = {asym:.3g} "
+                         f"(relative {asym / scale:.3g})")
     return 0.5 * (a + a.T)
 
 
 class MultiDofSystem:
-    r"""A linear n-dof system :math:`\mathbf M\ddot{\mathbf q} + \mathbf C\dot{\mathbf q} +
-    \mathbf K\mathbf q = \mathbf E\mathbf u`.
+    r"""A linear n-dof system :math:`\mathbf M\ddot{\mathbf q} + (\mathbf C + \mathbf G)\dot{\mathbf q}
+    + \mathbf K\mathbf q = \mathbf E\mathbf u`.
 
     Parameters
     ----------
@@ -816,17 +881,28 @@ class MultiDofSystem:
     damping : array_like
         Damping matrix C, n x n, symmetric [N·s/m]
     stiffness : array_like
-        Stiffness matrix K, n x n, symmetric positive semidefinite [N/m]
+        Stiffness matrix K, n x n, symmetric; positive semidefinite about a stable
+        equilibrium, indefinite about an unstable one [N/m]
     input_matrix : array_like, optional
         E, n x m, mapping the m inputs to generalised forces; the identity (a force on each
         degree of freedom) by default [-]
+    gyroscopic : array_like, optional
+        Skew-symmetric gyroscopic matrix G, n x n, from the rate-linear terms of the
+        kinetic energy (Coriolis coupling in rotating frames); zero by default [N·s/m]
+    coordinates : sequence of str, optional
+        Names of the n coordinates, which name the states and outputs (see the module
+        notes); ``x1 .. xn`` by default.
+    inputs : sequence of str, optional
+        Names of the m inputs; ``F1 .. Fm`` by default.
 
     Notes
     -----
     The state is :math:`[\mathbf q, \dot{\mathbf q}]` (2n states, the n-dof form of Eq. 2.93
     noted at the end of Section 2.6):
-    :math:`\mathbf A = [[\mathbf 0, \mathbf 1], [-\mathbf M^{-1}\mathbf K, -\mathbf M^{-1}\mathbf C]]`,
-    :math:`\mathbf B = [[\mathbf 0], [\mathbf M^{-1}\mathbf E]]`.
+    :math:`\mathbf A = [[\mathbf 0, \mathbf 1], [-\mathbf M^{-1}\mathbf K, -\mathbf M^{-1}(\mathbf C +
+    \mathbf G)]]`, :math:`\mathbf B = [[\mathbf 0], [\mathbf M^{-1}\mathbf E]]`, with
+    :math:`\mathbf M^{-1}` applied by a Cholesky solve
+    (:func:`second_order_state_matrices`).
 
     Examples
     --------
@@ -836,9 +912,10 @@ class MultiDofSystem:
     array([1.      , 1.732051])
     """
 
-    __slots__ = ("_M", "_C", "_K", "_E")
+    __slots__ = ("_M", "_C", "_K", "_E", "_G", "_coordinates", "_inputs")
 
-    def __init__(self, mass, damping, stiffness, input_matrix=None):
+    def __init__(self, mass, damping, stiffness, input_matrix=None, *, gyroscopic=None,
+                 coordinates=None, inputs=None):
         M = _square_symmetric(mass, "mass", None)
         n = M.shape[0]
         C = _square_symmetric(damping, "damping", n)
@@ -849,10 +926,16 @@ class MultiDofSystem:
             lo = float(np.linalg.eigvalsh(M).min())
             raise ValueError(f"mass must be positive definite; its smallest eigenvalue is "
                              f"{lo:.3g}") from None
-        k_eig = np.linalg.eigvalsh(K)
-        if k_eig.min() < -1e-12 * max(float(np.abs(k_eig).max()), np.finfo(float).tiny):
-            raise ValueError(f"stiffness must be positive semidefinite; its smallest eigenvalue "
-                             f"is {float(k_eig.min()):.3g}")
+        if gyroscopic is None:
+            gyro = np.zeros((n, n))
+        else:
+            gyro = _matrix(gyroscopic, "gyroscopic", n)
+            scale = max(float(np.max(np.abs(gyro))), np.finfo(float).tiny)
+            sym = float(np.max(np.abs(gyro + gyro.T)))
+            if sym > 1e-12 * scale:
+                raise ValueError(f"gyroscopic must be skew-symmetric; got max |gyroscopic + "
+                                 f"gyroscopic.T| = {sym:.3g}")
+            gyro = 0.5 * (gyro - gyro.T)
         if input_matrix is None:
             E = np.eye(n)
         else:
@@ -861,9 +944,13 @@ class MultiDofSystem:
             if E.ndim != 2 or E.shape[0] != n:
                 raise ValueError(f"input_matrix must have {n} rows (one per degree of freedom); "
                                  f"got shape {E.shape}")
-        for a in (M, C, K, E):
+        self._coordinates = tuple(_names(coordinates, "coordinates", n,
+                                         [f"x{i + 1}" for i in range(n)]))
+        self._inputs = tuple(_names(inputs, "inputs", E.shape[1],
+                                    [f"F{j + 1}" for j in range(E.shape[1])]))
+        for a in (M, C, K, E, gyro):
             a.setflags(write=False)
-        self._M, self._C, self._K, self._E = M, C, K, E
+        self._M, self._C, self._K, self._E, self._G = M, C, K, E, gyro
 
     @property
     def mass(self) -> np.ndarray:
@@ -881,9 +968,24 @@ class MultiDofSystem:
         return self._K
 
     @property
+    def gyroscopic(self) -> np.ndarray:
+        """Skew-symmetric gyroscopic matrix [N·s/m]."""
+        return self._G
+
+    @property
     def input_matrix(self) -> np.ndarray:
         """Input matrix E [-]."""
         return self._E
+
+    @property
+    def coordinates(self) -> tuple[str, ...]:
+        """Names of the coordinates."""
+        return self._coordinates
+
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        """Names of the inputs."""
+        return self._inputs
 
     @property
     def n_dof(self) -> int:
@@ -902,61 +1004,103 @@ class MultiDofSystem:
     def state_matrices(self):
         """(A, B) of the first-order form
         :math:`\\dot{\\mathbf z} = \\mathbf A\\mathbf z + \\mathbf B\\mathbf u`."""
-        from scipy import linalg
+        return second_order_state_matrices(self._M, self._C + self._G, self._K, self._E)
 
+    def _dofs(self, dofs) -> list[int]:
         n = self.n_dof
-        cho = linalg.cho_factor(self._M)
-        A = np.zeros((2 * n, 2 * n))
-        A[:n, n:] = np.eye(n)
-        A[n:, :n] = -linalg.cho_solve(cho, self._K)
-        A[n:, n:] = -linalg.cho_solve(cho, self._C)
-        B = np.zeros((2 * n, self._E.shape[1]))
-        B[n:] = linalg.cho_solve(cho, self._E)
-        return A, B
+        if dofs is None:
+            return list(range(n))
+        if isinstance(dofs, (str, bytes)) or not np.iterable(dofs):
+            raise TypeError(f"dofs must be a sequence of indices in [0, {n}) or of coordinate "
+                            f"names; got {dofs!r}")
+        idx = []
+        for d in dofs:
+            if isinstance(d, str):
+                if d not in self._coordinates:
+                    raise ValueError(f"dofs must name coordinates of {list(self._coordinates)}; "
+                                     f"got {d!r}")
+                idx.append(self._coordinates.index(d))
+            elif isinstance(d, (int, np.integer)) and not isinstance(d, bool) and 0 <= d < n:
+                idx.append(int(d))
+            else:
+                raise ValueError(f"dofs must be indices in [0, {n}) or coordinate names; got "
+                                 f"{dofs!r}")
+        if not idx:
+            raise ValueError(f"dofs must select at least one degree of freedom; got {dofs!r}")
+        if len(set(idx)) != len(idx):
+            raise ValueError(f"dofs must not repeat a degree of freedom; got {dofs!r}")
+        return idx
 
-    def ss(self, output: Output | Sequence[Output] = "displacement", *, dofs=None,
+    def _input_columns(self, inputs) -> list[int]:
+        if inputs is None:
+            return list(range(len(self._inputs)))
+        names = [inputs] if isinstance(inputs, str) else list(inputs)
+        for k in names:
+            if k not in self._inputs:
+                raise ValueError(f"inputs must name inputs of the system {list(self._inputs)}; "
+                                 f"got {k!r}")
+        return [self._inputs.index(k) for k in names]
+
+    def ss(self, output: Output | Sequence[Output] = "displacement", *, dofs=None, inputs=None,
            name: str | None = None):
-        """State-space model with states ``x1..xn``, ``v1..vn`` and inputs ``F1..Fm``.
+        """State-space model with states ``q``, ``q_dot`` for each coordinate ``q``.
 
         Parameters
         ----------
         output : str or sequence of str, optional
-            ``"displacement"`` (signals ``x<i>``), ``"velocity"`` (``v<i>``),
-            ``"acceleration"`` (``a<i>``), or several.
-        dofs : sequence of int, optional
-            Which degrees of freedom (0-based) to output; all by default.
+            ``"displacement"`` (signals ``q``), ``"velocity"`` (``q_dot``),
+            ``"acceleration"`` (``q_ddot``), or several.
+        dofs : sequence of int or str, optional
+            Which degrees of freedom to output, by 0-based index or coordinate name; all by
+            default.
+        inputs : sequence of str, optional
+            Which inputs to keep, by name; all by default.
         name : str, optional
             Name of the python-control system.
 
         Returns
         -------
         control.StateSpace
+            States ``x1 .. xn, x1_dot .. xn_dot`` (or the coordinates' names); outputs by
+            kind, then by degree of freedom. A system with no input gets one zero input
+            column named ``none`` (python-control needs one).
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> two = MultiDofSystem(np.eye(2), np.zeros((2, 2)), [[2.0, -1.0], [-1.0, 2.0]],
+        ...                      coordinates=["left", "right"])
+        >>> sys = two.ss(["displacement", "acceleration"], dofs=["right"], inputs=["F1"])
+        >>> sys.state_labels, sys.input_labels, sys.output_labels
+        (['left', 'right', 'left_dot', 'right_dot'], ['F1'], ['right', 'right_ddot'])
         """
         import control as ct
 
         names = _outputs(output)
-        n, m = self.n_dof, self._E.shape[1]
-        idx = list(range(n)) if dofs is None else [int(i) for i in dofs]
-        if not idx or any(i < 0 or i >= n for i in idx):
-            raise ValueError(f"dofs must be indices in [0, {n}); got {dofs!r}")
+        n = self.n_dof
+        idx = self._dofs(dofs)
+        cols = self._input_columns(inputs)
         A, B = self.state_matrices()
-        rows, drows, labels = [], [], []
+        B = B[:, cols]
+        input_names = [self._inputs[j] for j in cols]
+        if not cols:  # python-control needs an input column: a zero one named "none"
+            B, input_names = np.zeros((2 * n, 1)), ["none"]
+        rows, drows = [], []
         for kind in names:
-            for i in idx:
-                if kind == "displacement":
-                    rows.append(np.eye(2 * n)[i])
-                    drows.append(np.zeros(m))
-                elif kind == "velocity":
-                    rows.append(np.eye(2 * n)[n + i])
-                    drows.append(np.zeros(m))
-                else:
-                    rows.append(A[n + i])
-                    drows.append(B[n + i])
-                labels.append(f"{_SIGNAL[kind]}{i + 1}")
-        kw = {} if name is None else {"name": name}
-        return ct.ss(A, B, np.array(rows), np.array(drows), inputs=[f"F{j + 1}" for j in range(m)],
-                     outputs=labels, states=[f"x{i + 1}" for i in range(n)] +
-                     [f"v{i + 1}" for i in range(n)], **kw)
+            if kind == "displacement":
+                rows.append(np.eye(2 * n)[idx])
+                drows.append(np.zeros((len(idx), B.shape[1])))
+            elif kind == "velocity":
+                rows.append(np.eye(2 * n)[[n + i for i in idx]])
+                drows.append(np.zeros((len(idx), B.shape[1])))
+            else:
+                rows.append(A[[n + i for i in idx]])
+                drows.append(B[[n + i for i in idx]])
+        coords = list(self._coordinates)
+        return ct.ss(A, B, np.vstack(rows), np.vstack(drows),
+                     inputs=input_names,
+                     outputs=_labels([coords[i] for i in idx], names),
+                     states=_labels(coords, ("displacement", "velocity")), name=name)
 
     def __repr__(self) -> str:
         return f"MultiDofSystem(n_dof={self.n_dof}, n_inputs={self._E.shape[1]})"

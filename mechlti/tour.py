@@ -16,12 +16,12 @@ import numpy as np
 from scipy import optimize
 
 from . import damping
+from ._constants import G
 from ._result import Result
 from .systems import SecondOrderSystem
 
 __all__ = ["LandingGearStudy", "landing_gear_study", "run_tour"]
 
-G = 9.81  # [m/s²], the book's value
 
 
 @dataclass(frozen=True)

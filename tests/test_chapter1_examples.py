@@ -323,7 +323,7 @@ def test_ex_1_6_9_control_surface_parts():
     cth = np.cos(eq[0]["theta"])
     np.testing.assert_allclose(lin.input_matrix[0], [50 * 0.4 * cth, 0.6 * 0.4 * cth,
                                                      0.8 * 0.4 / 2 * cth, 1.0], rtol=1e-13)
-    sys = lin.ss(inputs=["tau"], outputs="states", name="surface")
+    sys = lin.ss(["displacement", "velocity"], inputs=["tau"], name="surface")
     assert sys.input_labels == ["tau"] and sys.state_labels == ["theta", "theta_dot"]
     assert sys.output_labels == ["theta", "theta_dot"]
 
@@ -458,7 +458,7 @@ def test_linear_models_against_sympy_lagranges_method(name, equilibrium, par):
     A, B, inp = lm.linearize(q_ind=[q], qd_ind=[qd], A_and_B=True, op_point=op)
     A = np.array(A.subs(values), dtype=float)
     lin = model.linearize(equilibrium, par)
-    sys = lin.ss(outputs="states")
+    sys = lin.ss(["displacement", "velocity"])
     np.testing.assert_allclose(sys.A, A, rtol=1e-12, atol=1e-12)
     if r:
         Bn = np.array(B.subs(values), dtype=float)
@@ -474,7 +474,7 @@ def test_crane_against_python_control_linearize():
     a = 3.0
     (down, _) = model.equilibria(par, inputs={"u_ddot": a}, search=(-1.5, 4.5))
     lin = model.linearize({"theta": down["theta"]}, par, inputs={"u_ddot": a})
-    ours = lin.ss(outputs="states")
+    ours = lin.ss(["displacement", "velocity"])
     nl = model.nonlinear_system(par, name="crane")
     assert nl.input_labels == ["u_ddot", "tau"] and nl.state_labels == ["theta", "theta_dot"]
     theirs = ct.linearize(nl, [down["theta"], 0.0], [a, 0.0])

@@ -61,7 +61,7 @@ def test_zoh_ss_and_compare_report():
     s = SecondOrderSystem(1.0, 0.4, 9.0)
     d = discrete.zoh_ss(s, 0.05, name="disc")
     assert d.dt == 0.05 and d.name == "disc"
-    assert d.input_labels == ["F"] and d.state_labels == ["x", "v"]
+    assert d.input_labels == ["F"] and d.state_labels == ["x", "x_dot"]
     report = discrete.compare_c2d(s, 0.05)
     text = str(report)
     assert "control.sample_system" in text and "scipy.signal.cont2discrete" in text
@@ -160,7 +160,7 @@ def test_time_response_data():
     assert r.output_labels == ["x"] and r.input_labels == ["F"]
     assert r.states.shape == (0, 10)  # not recorded unless asked for
     r = discrete.simulate(s, 0.1, np.zeros(10), x0=[1, 0], return_states=True)
-    assert r.states.shape == (2, 10) and r.state_labels == ["x", "v"]
+    assert r.states.shape == (2, 10) and r.state_labels == ["x", "x_dot"]
     np.testing.assert_allclose(r.states[1], s.free_response(r.time, 1, 0, derivative=1),
                                atol=1e-14)
 
@@ -199,8 +199,8 @@ def test_multidof_natural_frequencies_and_ss():
     lam = np.linalg.eigvals(np.linalg.solve(np.diag([1.0, 2.0]), [[3.0, -1.0], [-1.0, 1.0]]))
     np.testing.assert_allclose(two.natural_frequencies, np.sqrt(np.sort(lam.real)), rtol=1e-14)
     sys = two.ss(["displacement", "acceleration"], dofs=[1], name="two")
-    assert sys.output_labels == ["x2", "a2"] and sys.input_labels == ["F1", "F2"]
-    assert sys.state_labels == ["x1", "x2", "v1", "v2"]
+    assert sys.output_labels == ["x2", "x2_ddot"] and sys.input_labels == ["F1", "F2"]
+    assert sys.state_labels == ["x1", "x2", "x1_dot", "x2_dot"]
     # the same system by python-control's own numbers: M q'' + K q = F
     w = np.array([0.3, 1.7])
     resp = ct.frequency_response(two.ss(dofs=[0]), w)
@@ -233,36 +233,6 @@ def test_multidof_matches_dense_and_control():
     np.testing.assert_allclose(r.outputs, y, rtol=0, atol=1e-12 * np.abs(y).max())
     d = ct.forced_response(discrete.zoh_ss(sys, 0.01), np.arange(u.size) * 0.01, U=u)
     np.testing.assert_allclose(r.outputs, d.outputs, rtol=0, atol=1e-12 * np.abs(y).max())
-
-
-@pytest.mark.parametrize(
-    "args, match",
-    [
-        (([[1, 0], [0, 1]], [[0, 0], [0, 0]], [[1, 0.2], [0, 1]]),
-         r"stiffness must be symmetric; got max \|stiffness - stiffness.T\| = 0.2"),
-        (([[1, 0], [0, -1]], np.zeros((2, 2)), np.eye(2)),
-         r"mass must be positive definite; its smallest eigenvalue is -1"),
-        ((np.eye(2), np.zeros((2, 2)), [[1, 0], [0, -1]]),
-         r"stiffness must be positive semidefinite; its smallest eigenvalue is -1"),
-        ((np.eye(2), np.zeros((3, 3)), np.eye(2)), r"damping must be 2 x 2, the size of mass; "
-                                                    r"got shape \(3, 3\)"),
-        ((np.ones((2, 3)), np.zeros((2, 2)), np.eye(2)),
-         r"mass must be a square matrix; got shape \(2, 3\)"),
-        ((np.eye(2), [[0, np.nan], [np.nan, 0]], np.eye(2)),
-         r"damping must be finite; got nan at index \(0, 1\)"),
-    ],
-)
-def test_multidof_validation(args, match):
-    with pytest.raises(ValueError, match=match):
-        MultiDofSystem(*args)
-
-
-def test_multidof_input_matrix_validation():
-    with pytest.raises(ValueError, match=r"input_matrix must have 2 rows \(one per degree of "
-                                         r"freedom\); got shape \(3, 1\)"):
-        MultiDofSystem(np.eye(2), np.zeros((2, 2)), np.eye(2), np.ones((3, 1)))
-    with pytest.raises(ValueError, match=r"dofs must be indices in \[0, 2\); got \[5\]"):
-        MultiDofSystem(np.eye(2), np.zeros((2, 2)), np.eye(2)).ss(dofs=[5])
 
 
 @pytest.mark.parametrize(

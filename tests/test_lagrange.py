@@ -249,12 +249,12 @@ def test_bad_input_of_the_modeling_api():
                                          r"'m'\]; missing \['c'\], unknown \['k'\]"):
         sweep(m=1.0, l=1.0, g=9.81, k=2.0)
     lin = model.linearize({"theta": 0.0}, par)
-    with pytest.raises(ValueError, match=r"inputs must name input channels of the model "
+    with pytest.raises(ValueError, match=r"inputs must name inputs of the system "
                                          r"\[\]; got 'tau'"):
         lin.ss(inputs=["tau"])
-    with pytest.raises(ValueError, match=r"outputs must be 'coordinates' or 'states'; got "
-                                         r"'all'"):
-        lin.ss(outputs="all")
+    with pytest.raises(ValueError, match=r"output must be one of \('displacement', 'velocity', "
+                                         r"'acceleration'\) or a sequence of them; got 'all'"):
+        lin.ss("all")
     with pytest.raises(ValueError, match=r"a FirstOrderSystem needs one coordinate and no "
                                          r"mass"):
         lin.to_first_order_system()
@@ -273,8 +273,9 @@ def test_bad_input_of_the_modeling_api():
 def test_autonomous_model_without_inputs_gives_a_state_space():
     model, th, (m, ell, g, c) = pendulum()
     lin = model.linearize({th: 0.0}, {m: 2.0, ell: 0.5, g: 9.81, c: 0.3})
-    sys = lin.ss()
+    sys = lin.ss(["displacement", "velocity"])
     assert sys.input_labels == ["none"] and np.all(sys.B == 0)
+    assert sys.output_labels == ["theta", "theta_dot"]
     np.testing.assert_allclose(sys.A, [[0, 1], [-9.81 / 0.5, -0.3 / 0.5]], rtol=1e-14)
 
 

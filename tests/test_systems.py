@@ -4,7 +4,7 @@ import control as ct
 import numpy as np
 import pytest
 
-from mechlti import FirstOrderSystem, SecondOrderSystem, sdof
+from mechlti import FirstOrderSystem, MultiDofSystem, SecondOrderSystem, sdof
 
 
 def test_parameters_and_derived_quantities():
@@ -54,8 +54,8 @@ def test_ss_structure_and_names():
     np.testing.assert_array_equal(sys.C, [[1, 0], [0, 1], [-4.0, -1.5]])
     np.testing.assert_array_equal(sys.D, [[0], [0], [0.5]])
     assert sys.input_labels == ["F"]
-    assert sys.output_labels == ["x", "v", "a"]
-    assert sys.state_labels == ["x", "v"]
+    assert sys.output_labels == ["x", "x_dot", "x_ddot"]
+    assert sys.state_labels == ["x", "x_dot"]
     n = s.ss(normalized=True, name="pad")
     assert n.input_labels == ["f"] and n.name == "pad"
     np.testing.assert_array_equal(n.B, [[0], [1]])
@@ -219,3 +219,100 @@ def test_equality_and_repr():
     assert a == SecondOrderSystem(1.0, 0.5, 4.0) and hash(a) == hash(SecondOrderSystem(1, 0.5, 4))
     assert a != SecondOrderSystem(1.0, 0.6, 4.0)
     assert repr(a) == "SecondOrderSystem(mass=1.0, damping=0.5, stiffness=4.0)"
+
+
+# ---------------------------------------------------------------------------------------
+# MultiDofSystem: validation, the one naming rule, gyroscopic terms
+# ---------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "args, match",
+    [
+        (([[1, 0], [0, 1]], [[0, 0], [0, 0]], [[1, 0.2], [0, 1]]),
+         r"stiffness must be symmetric; got max \|stiffness - stiffness.T\| = 0.2 "
+         r"\(relative 0.2\)"),
+        (([[1, 0], [0, -1]], np.zeros((2, 2)), np.eye(2)),
+         r"mass must be positive definite; its smallest eigenvalue is -1"),
+        ((np.eye(2), np.zeros((3, 3)), np.eye(2)), r"damping must be 2 x 2, the size of mass; "
+                                                    r"got shape \(3, 3\)"),
+        ((np.ones((2, 3)), np.zeros((2, 2)), np.eye(2)),
+         r"mass must be a non-empty square matrix; got shape \(2, 3\)"),
+        ((np.zeros((0, 0)), np.zeros((0, 0)), np.zeros((0, 0))),
+         r"mass must be a non-empty square matrix; got shape \(0, 0\)"),
+        ((np.eye(2), [[0, np.nan], [np.nan, 0]], np.eye(2)),
+         r"damping must be finite; got nan at index \(0, 1\)"),
+        (([[1, 0], [0]], np.zeros((2, 2)), np.eye(2)),
+         r"mass must be a square matrix of real numbers; got a ragged or non-numeric sequence"),
+    ],
+)
+def test_multidof_validation(args, match):
+    with pytest.raises(ValueError, match=match):
+        MultiDofSystem(*args)
+
+
+def test_multidof_input_matrix_and_selection_validation():
+    two = MultiDofSystem(np.eye(2), np.zeros((2, 2)), np.eye(2))
+    with pytest.raises(ValueError, match=r"input_matrix must have 2 rows \(one per degree of "
+                                         r"freedom\); got shape \(3, 1\)"):
+        MultiDofSystem(np.eye(2), np.zeros((2, 2)), np.eye(2), np.ones((3, 1)))
+    for dofs, exc, match in [
+        ([5], ValueError, r"dofs must be indices in \[0, 2\) or coordinate names; got \[5\]"),
+        ([0.7], ValueError, r"dofs must be indices in \[0, 2\) or coordinate names; got \[0.7\]"),
+        ([0, 0], ValueError, r"dofs must not repeat a degree of freedom; got \[0, 0\]"),
+        ([], ValueError, r"dofs must select at least one degree of freedom; got \[\]"),
+        (1, TypeError, r"dofs must be a sequence of indices in \[0, 2\) or of coordinate names; "
+                       r"got 1"),
+        (["x3"], ValueError, r"dofs must name coordinates of \['x1', 'x2'\]; got 'x3'"),
+    ]:
+        with pytest.raises(exc, match=match):
+            two.ss(dofs=dofs)
+    with pytest.raises(ValueError, match=r"inputs must name inputs of the system \['F1', 'F2'\]; "
+                                         r"got 'F3'"):
+        two.ss(inputs=["F3"])
+    with pytest.raises(ValueError, match=r"coordinates must be 2 non-empty strings; got \['a'\]"):
+        MultiDofSystem(np.eye(2), np.zeros((2, 2)), np.eye(2), coordinates=["a"])
+    with pytest.raises(ValueError, match=r"inputs must not repeat a name; got \['u', 'u'\]"):
+        MultiDofSystem(np.eye(2), np.zeros((2, 2)), np.eye(2), inputs=["u", "u"])
+    with pytest.raises(ValueError, match=r"gyroscopic must be skew-symmetric"):
+        MultiDofSystem(np.eye(2), np.zeros((2, 2)), np.eye(2), gyroscopic=np.eye(2))
+
+
+def test_one_naming_rule_across_the_three_builders():
+    import sympy as sp
+    from sympy.physics.mechanics import dynamicsymbols
+
+    from mechlti.lagrange import LagrangeModel
+
+    s = SecondOrderSystem(1.0, 0.2, 4.0).ss(["displacement", "velocity", "acceleration"])
+    two = MultiDofSystem(np.eye(2), np.zeros((2, 2)), 2 * np.eye(2), coordinates=["y", "z"])
+    m = two.ss(["displacement", "velocity", "acceleration"], dofs=["z"])
+    th = dynamicsymbols("theta")
+    t = sp.Symbol("t")
+    pend = LagrangeModel([th], th.diff(t) ** 2 / 2, -9.81 * sp.cos(th), th.diff(t) ** 2 / 20)
+    lin = pend.linearize({"theta": 0.0}).ss(["displacement", "velocity", "acceleration"])
+    for sys, q in [(s, "x"), (m, "z"), (lin, "theta")]:
+        assert sys.output_labels == [q, f"{q}_dot", f"{q}_ddot"]
+        assert sys.state_labels[-1].endswith("_dot")
+    assert m.state_labels == ["y", "z", "y_dot", "z_dot"]
+
+
+def test_indefinite_stiffness_is_accepted():
+    # a linearization about an unstable equilibrium (the inverted pendulum)
+    sys = MultiDofSystem(np.eye(1), np.zeros((1, 1)), [[-4.0]]).ss()
+    np.testing.assert_allclose(np.sort(np.linalg.eigvals(sys.A).real), [-2.0, 2.0], rtol=1e-14)
+
+
+def test_gyroscopic_rotor_matches_the_dense_construction():
+    # a spinning shaft on isotropic supports: M q'' + G q' + K q = 0, G = [[0, -2W], [2W, 0]]
+    W = 3.0
+    G = np.array([[0.0, -2 * W], [2 * W, 0.0]])
+    K = np.diag([16.0, 16.0])
+    sys = MultiDofSystem(np.eye(2), np.zeros((2, 2)), K, gyroscopic=G)
+    A, _ = sys.state_matrices()
+    dense = np.block([[np.zeros((2, 2)), np.eye(2)], [-K, -G]])
+    np.testing.assert_allclose(A, dense, rtol=0, atol=1e-15)
+    # whirl frequencies sqrt(k + W^2) -+ W (forward and backward), exact
+    w = np.sort(np.abs(np.linalg.eigvals(A).imag))[::2]
+    np.testing.assert_allclose(w, [np.sqrt(16 + W**2) - W, np.sqrt(16 + W**2) + W], rtol=1e-13)
+
