@@ -32,6 +32,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 import sympy as sp
@@ -39,7 +40,7 @@ import sympy as sp
 from ._result import Result
 
 __all__ = ["LagrangeModel", "LinearModel", "LinearSweep", "Equilibrium", "GeneralizedForces",
-           "stability_class"]
+           "Channel", "stability_class"]
 
 _Undef = sp.core.function.AppliedUndef
 _SUFFIX = ("", "_dot", "_ddot", "_dddot")
@@ -84,6 +85,132 @@ def stability_class(damping, stiffness) -> str:
 def _name(f) -> str:
     """theta(t) -> 'theta'."""
     return f.func.__name__
+
+
+class Channel(NamedTuple):
+    """An input channel of the linear model: an input or one of its time derivatives."""
+
+    symbol: sp.Symbol  # the plain real symbol standing for it in the equations
+    name: str  # "u", "u_dot", "u_ddot", "tau"
+    kind: str  # "motion" or "force"
+
+
+@dataclass(frozen=True)
+class _Symbols:
+    """Plain real symbols standing for the coordinates, rates, accelerations and inputs."""
+
+    coordinates: tuple
+    rates: tuple
+    accelerations: tuple
+    channels: dict  # input or input derivative (a sympy function of t) -> Channel
+    forward: dict  # functions of t -> plain symbols
+    back: dict  # plain symbols -> functions of t
+
+    @property
+    def at_rest(self) -> dict:
+        """Rates and accelerations set to zero."""
+        return {x: 0 for x in (*self.rates, *self.accelerations)}
+
+
+class _Linearization(NamedTuple):
+    """What the two linearization routes return."""
+
+    mass: np.ndarray
+    damping: np.ndarray
+    stiffness: np.ndarray
+    input_matrix: np.ndarray
+    channels: list
+    residual: tuple  # (|sum of terms|, sum of |terms|) of each static equation
+
+
+def _roots_one_dof(expr, s, box, samples, depth=3):
+    """Every root of expr(s) in box: bracketing refined by the roots of its derivatives."""
+    from scipy import optimize
+
+    derivs = [expr]
+    for _ in range(depth):
+        derivs.append(sp.diff(derivs[-1], s))
+    funs = [sp.lambdify(s, d, "numpy") for d in derivs]
+    grid = np.linspace(box[0], box[1], int(samples))
+
+    def on(fun, x):
+        return np.asarray(fun(x), dtype=float) * np.ones_like(x)
+
+    def brackets(fun, x):
+        y = on(fun, x)
+        found = [x[i] for i in np.flatnonzero(y == 0)]
+        for i in np.flatnonzero(y[:-1] * y[1:] < 0):
+            found.append(optimize.brentq(fun, x[i], x[i + 1], xtol=1e-15, rtol=1e-15))
+        return found
+
+    pts, crit = grid, []
+    for fun in funs[:0:-1]:  # the highest derivative first: each splits the next
+        crit = brackets(fun, pts)
+        pts = np.unique(np.concatenate([pts, crit]))
+    f = funs[0]
+    scale = float(np.max(np.abs(on(f, pts)))) or 1.0
+    roots = brackets(f, pts)
+    for x in [*crit, pts[0], pts[-1]]:  # tangencies and roots at the ends
+        if abs(float(f(x))) <= 1e-13 * scale:  # within rounding of the largest |f|
+            roots.append(x)
+    # rounding makes f change sign several times next to a multiple root: roots with
+    # no more than rounding noise of f between them are one root (the smallest |f|)
+    noise = 1e-13 * scale
+    uniq = []
+    for r in sorted(roots):
+        if uniq and (r - uniq[-1] <= 1e-12 * (box[1] - box[0])
+                     or abs(float(f(0.5 * (r + uniq[-1])))) <= noise):
+            if abs(float(f(r))) < abs(float(f(uniq[-1]))):
+                uniq[-1] = r
+            continue
+        uniq.append(r)
+    how = (f"numeric: sign changes of f on a {int(samples)}-point grid refined by the roots "
+           "of f''', f'' and f' (Rolle), then Brent's method")
+    return [[r] for r in uniq], how
+
+def _roots_newton(f, symbols, boxes, samples):
+    """Roots of the system f(symbols) in the box by Newton's method from a grid of starts."""
+    from scipy import optimize
+
+    n = len(symbols)
+    fun = sp.lambdify([symbols], list(f), "numpy")
+    jac = sp.lambdify([symbols], f.jacobian(symbols).tolist(), "numpy")
+    axes = [np.linspace(lo, hi, samples) for lo, hi in boxes]
+    starts = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, n)
+    lo = np.array([b[0] for b in boxes])
+    hi = np.array([b[1] for b in boxes])
+    size = float(np.max(hi - lo))
+    found = []
+    for x0 in starts:
+        sol = optimize.root(lambda x: np.asarray(fun(x), float),
+                            x0, jac=lambda x: np.asarray(jac(x), float), tol=1e-14)
+        x = sol.x
+        if not (sol.success and np.all(x >= lo - 1e-12) and np.all(x <= hi + 1e-12)):
+            continue
+        if all(np.max(np.abs(x - y)) > 1e-8 * size for y in found):
+            found.append(x)
+    found.sort(key=tuple)
+    how = (f"numeric: Newton's method from {samples}^{n} = {len(starts)} starts "
+           "on a grid over the search box; a root whose basin holds no start can be missed")
+    return [list(x) for x in found], how
+
+
+def _unsubstituted(names) -> ValueError:
+    """The one error for symbols that have no value."""
+    return ValueError(f"parameters left unsubstituted: {sorted(names)}")
+
+
+def _not_differentiable() -> ValueError:
+    """The one error for Coulomb terms, which have no linear model."""
+    return ValueError("the equations of motion are not differentiable at rest (a Coulomb "
+                      "friction term sgn(qdot) or |qdot|): no linear model")
+
+
+def _residual(terms) -> tuple:
+    """Numeric values of each static equation's terms -> (|sum|, sum of |term|) per row."""
+    rows = [[complex(x) for x in row] for row in terms]
+    return (np.array([abs(sum(row)) for row in rows]),
+            np.array([sum(abs(x) for x in row) for row in rows]))
 
 
 @dataclass(frozen=True)
@@ -383,18 +510,19 @@ class LagrangeModel:
                                  f"dynamicsymbols('q'); got {qi!r}")
         if len(set(q)) != len(q):
             raise ValueError(f"coordinates must be distinct; got {q}")
-        self.q = q
-        self.qd = [qi.diff(self.t) for qi in q]
-        self.qdd = [qi.diff(self.t, 2) for qi in q]
-        self.T = sp.sympify(kinetic)
-        self.V = sp.sympify(potential)
-        self.D = sp.sympify(dissipation)
-        self.P = sp.sympify(power)
+        self._q = tuple(q)
+        self._qd = tuple(qi.diff(self.t) for qi in q)
+        self._qdd = tuple(qi.diff(self.t, 2) for qi in q)
+        self._T = sp.sympify(kinetic)
+        self._V = sp.sympify(potential)
+        self._D = sp.sympify(dissipation)
+        self._P = sp.sympify(power)
         n = len(q)
-        self.forces = sp.zeros(n, 1) if forces is None else sp.Matrix(list(forces))
-        if self.forces.shape != (n, 1):
+        self._forces = sp.ImmutableMatrix(sp.zeros(n, 1) if forces is None
+                                          else sp.Matrix(list(forces)))
+        if self._forces.shape != (n, 1):
             raise ValueError(f"forces must hold one generalized force per coordinate ({n}); "
-                             f"got {self.forces.shape[0]}")
+                             f"got {self._forces.shape[0]}")
         exprs = (self.T, self.V, self.D, self.P, *self.forces)
         funcs = set().union(*(e.atoms(_Undef) for e in exprs))
         for qi in q:
@@ -410,9 +538,64 @@ class LagrangeModel:
         if bad:
             raise ValueError(f"functions other than of time alone are not supported: {bad}")
         motion = set().union(*(e.atoms(_Undef) for e in (self.T, self.V, self.D)))
-        self.motion_inputs = [f for f in others if f in motion]
-        self.force_inputs = [f for f in others if f not in motion]
-        self.inputs = self.motion_inputs + self.force_inputs
+        self._motion_inputs = tuple(f for f in others if f in motion)
+        self._force_inputs = tuple(f for f in others if f not in motion)
+
+    # -- read-only model data: the cached derivations below depend on them --------------
+    @property
+    def q(self) -> tuple:
+        """The generalized coordinates (sympy functions of time)."""
+        return self._q
+
+    @property
+    def qd(self) -> tuple:
+        """Their rates."""
+        return self._qd
+
+    @property
+    def qdd(self) -> tuple:
+        """Their accelerations."""
+        return self._qdd
+
+    @property
+    def T(self):
+        """Kinetic energy [J]."""
+        return self._T
+
+    @property
+    def V(self):
+        """Potential energy [J]."""
+        return self._V
+
+    @property
+    def D(self):
+        """Rayleigh dissipation function [W]."""
+        return self._D
+
+    @property
+    def P(self):
+        """Power supplied by force-controlled sources [W]."""
+        return self._P
+
+    @property
+    def forces(self) -> sp.ImmutableMatrix:
+        """Further generalized forces, one per coordinate."""
+        return self._forces
+
+    @property
+    def motion_inputs(self) -> tuple:
+        """Inputs that appear in T, V or Δ (prescribed motions)."""
+        return self._motion_inputs
+
+    @property
+    def force_inputs(self) -> tuple:
+        """Inputs that appear only in Π or the forces."""
+        return self._force_inputs
+
+    @property
+    def inputs(self) -> tuple:
+        """Motion inputs, then force inputs."""
+        return self._motion_inputs + self._force_inputs
 
     # -- names and plain symbols -------------------------------------------------------
     @property
@@ -433,23 +616,22 @@ class LagrangeModel:
         return tuple(sorted(free, key=str))
 
     @cached_property
-    def _plain(self):
+    def _plain(self) -> _Symbols:
         """Real symbols standing for the coordinates, rates, accelerations and inputs."""
-        n = self.n_dof
         names = self.coordinate_names
-        s = [sp.Dummy(nm, real=True) for nm in names]
-        v = [sp.Dummy(nm + "_dot", real=True) for nm in names]
-        a = [sp.Dummy(nm + "_ddot", real=True) for nm in names]
-        w = {}  # input derivative -> (symbol, channel name, kind), inputs' order, then order
+        s = tuple(sp.Dummy(nm, real=True) for nm in names)
+        v = tuple(sp.Dummy(nm + "_dot", real=True) for nm in names)
+        a = tuple(sp.Dummy(nm + "_ddot", real=True) for nm in names)
+        w = {}  # input derivative -> Channel, in the inputs' order, then by order
         for f in self.inputs:
             kind = "motion" if f in self.motion_inputs else "force"
             for k, suffix in enumerate(_SUFFIX):
-                w[f.diff(self.t, k) if k else f] = (sp.Dummy(_name(f) + suffix, real=True),
-                                                    _name(f) + suffix, kind)
+                w[f.diff(self.t, k) if k else f] = Channel(
+                    sp.Dummy(_name(f) + suffix, real=True), _name(f) + suffix, kind)
         forward = dict([*zip(self.qdd, a, strict=True), *zip(self.qd, v, strict=True),
-                        *((k, val[0]) for k, val in w.items()), *zip(self.q, s, strict=True)])
+                        *((k, ch.symbol) for k, ch in w.items()), *zip(self.q, s, strict=True)])
         back = {sym: f for f, sym in forward.items()}
-        return {"s": s, "v": v, "a": a, "w": w, "forward": forward, "back": back, "n": n}
+        return _Symbols(s, v, a, w, forward, back)
 
     @cached_property
     def _plain_energies(self):
@@ -459,33 +641,33 @@ class LagrangeModel:
 
     def _to_plain(self, expr):
         # xreplace works top-down, so a derivative is replaced whole before its function
-        return sp.sympify(expr).xreplace(self._plain["forward"])
+        return sp.sympify(expr).xreplace(self._plain.forward)
 
     def _to_func(self, expr):
-        return expr.xreplace(self._plain["back"])
+        return expr.xreplace(self._plain.back)
 
     def _key(self, key):
         """A value's key, a sympy object or a name, as the plain symbol or parameter."""
         p = self._plain
         if isinstance(key, str):
-            for qi, si in zip(self.coordinate_names, p["s"], strict=True):
+            for qi, si in zip(self.coordinate_names, p.coordinates, strict=True):
                 if key == qi:
                     return si
-            for sym, nm, _ in p["w"].values():
-                if key == nm:
-                    return sym
+            for ch in p.channels.values():
+                if key == ch.name:
+                    return ch.symbol
             for par in self.parameters:
                 if key == str(par):
                     return par
             raise ValueError(f"{key!r} names no coordinate, input or parameter of the model; "
                              f"they are {list(self.coordinate_names)}, "
-                             f"{[nm for _, nm, _ in p['w'].values()]} and "
+                             f"{[ch.name for ch in p.channels.values()]} and "
                              f"{[str(x) for x in self.parameters]}")
         key = sp.sympify(key)
-        if key in p["w"]:
-            return p["w"][key][0]
+        if key in p.channels:
+            return p.channels[key].symbol
         if key in self.q:
-            return p["s"][self.q.index(key)]
+            return p.coordinates[self.q.index(key)]
         return key
 
     def _values(self, *dicts):
@@ -501,7 +683,7 @@ class LagrangeModel:
         p = self._plain
         T = self._plain_energies[0][0]
         rows = []
-        for s, v in zip(p["s"], p["v"], strict=True):
+        for s, v in zip(p.coordinates, p.rates, strict=True):
             dTdv = sp.diff(T, v)
             ddt = self._to_plain(sp.diff(self._to_func(dTdv), self.t)) if dTdv != 0 else 0
             rows.append(ddt - sp.diff(T, s))
@@ -514,7 +696,7 @@ class LagrangeModel:
         inertial = self._inertial()
         return sp.Matrix([sp.expand(inertial[i] + sp.diff(V, s) + sp.diff(D, v) - sp.diff(P, v)
                                     - F[i])
-                          for i, (s, v) in enumerate(zip(p["s"], p["v"], strict=True))])
+                          for i, (s, v) in enumerate(zip(p.coordinates, p.rates, strict=True))])
 
     def equations_of_motion(self) -> sp.Matrix:
         r"""Left-hand sides that vanish along motions (Eq. 1.22).
@@ -536,16 +718,16 @@ class LagrangeModel:
         r"""The book's decomposition :math:`m\ddot q + h = \phi_p + \phi_m + \phi_f + \phi_d`
         (Eqs. 1.36 to 1.39); see :class:`GeneralizedForces`."""
         p = self._plain
-        zero = {sym: 0 for f, (sym, _, kind) in p["w"].items() if kind == "motion"}
+        zero = {ch.symbol: 0 for ch in p.channels.values() if ch.kind == "motion"}
         (T, V, D, P), F = self._plain_energies
-        m = sp.hessian(T, p["v"])
-        rest = self._inertial() - m * sp.Matrix(p["a"])  # h plus the inertial part of phi_m
-        gradV = sp.Matrix([sp.diff(V, si) for si in p["s"]])
-        gradD = sp.Matrix([sp.diff(D, vi) for vi in p["v"]])
+        m = sp.hessian(T, p.rates)
+        rest = self._inertial() - m * sp.Matrix(p.accelerations)  # h plus the inertial part of phi_m
+        gradV = sp.Matrix([sp.diff(V, si) for si in p.coordinates])
+        gradD = sp.Matrix([sp.diff(D, vi) for vi in p.rates])
         h = rest.subs(zero)
         phi_p = -gradV.subs(zero)
         phi_d = -gradD.subs(zero)
-        phi_f = sp.Matrix([sp.diff(P, vi) for vi in p["v"]]) + sp.Matrix(F)
+        phi_f = sp.Matrix([sp.diff(P, vi) for vi in p.rates]) + sp.Matrix(F)
         phi_m = (-rest - gradV - gradD) - (-h + phi_p + phi_d)
         f = self._to_func
         return GeneralizedForces(f(m.subs(zero)), f(h.applyfunc(sp.expand)),
@@ -566,11 +748,10 @@ class LagrangeModel:
 
     def _static_plain(self, parameters, inputs):
         p = self._plain
-        rest = {x: 0 for x in (*p["v"], *p["a"])}
         values = self._values(parameters, inputs)
-        for sym, _, _ in p["w"].values():
-            values.setdefault(sym, 0)
-        return self._plain_eom.subs(rest).subs(values)
+        for ch in p.channels.values():
+            values.setdefault(ch.symbol, 0)
+        return self._plain_eom.subs(p.at_rest).subs(values)
 
     # -- equilibria -----------------------------------------------------------------------
     def equilibria(self, parameters=None, *, inputs=None, search=(-np.pi, np.pi),
@@ -628,19 +809,19 @@ class LagrangeModel:
                              "configuration is an equilibrium (indifferent equilibrium, "
                              "Sect. 1.9), and any constant rate too when L does not depend on "
                              "the coordinates")
-        left = set().union(*(fi.free_symbols for fi in f)) - set(p["s"])
+        left = set().union(*(fi.free_symbols for fi in f)) - set(p.coordinates)
         if self.t in left:
             raise ValueError("the static equations depend on time explicitly; give the inputs' "
                              "values with inputs=")
         if method == "symbolic" or (method == "auto" and left):
             return self._equilibria_symbolic(f, parameters, inputs, left)
         if left:
-            raise ValueError(f"parameters left unsubstituted: {sorted(map(str, left))}")
+            raise _unsubstituted(map(str, left))
         boxes = self._boxes(search)
         if self.n_dof == 1:
-            roots, how = self._roots_one_dof(f[0], boxes[0], samples or 4001)
+            roots, how = _roots_one_dof(f[0], p.coordinates[0], boxes[0], samples or 4001)
         else:
-            roots, how = self._roots_newton(f, boxes, samples or 9)
+            roots, how = _roots_newton(f, p.coordinates, boxes, samples or 9)
         out = []
         for r in roots:
             eq = dict(zip(self.q, r, strict=True))
@@ -669,92 +850,22 @@ class LagrangeModel:
             out.append((lo, hi))
         return out
 
-    def _roots_one_dof(self, expr, box, samples, depth=3):
-        from scipy import optimize
-
-        s = self._plain["s"][0]
-        derivs = [expr]
-        for _ in range(depth):
-            derivs.append(sp.diff(derivs[-1], s))
-        funs = [sp.lambdify(s, d, "numpy") for d in derivs]
-        grid = np.linspace(box[0], box[1], int(samples))
-
-        def on(fun, x):
-            return np.asarray(fun(x), dtype=float) * np.ones_like(x)
-
-        def brackets(fun, x):
-            y = on(fun, x)
-            found = [x[i] for i in np.flatnonzero(y == 0)]
-            for i in np.flatnonzero(y[:-1] * y[1:] < 0):
-                found.append(optimize.brentq(fun, x[i], x[i + 1], xtol=1e-15, rtol=1e-15))
-            return found
-
-        pts, crit = grid, []
-        for fun in funs[:0:-1]:  # the highest derivative first: each splits the next
-            crit = brackets(fun, pts)
-            pts = np.unique(np.concatenate([pts, crit]))
-        f = funs[0]
-        scale = float(np.max(np.abs(on(f, pts)))) or 1.0
-        roots = brackets(f, pts)
-        for x in [*crit, pts[0], pts[-1]]:  # tangencies and roots at the ends
-            if abs(float(f(x))) <= 1e-13 * scale:  # within rounding of the largest |f|
-                roots.append(x)
-        # rounding makes f change sign several times next to a multiple root: roots with
-        # no more than rounding noise of f between them are one root (the smallest |f|)
-        noise = 1e-13 * scale
-        uniq = []
-        for r in sorted(roots):
-            if uniq and (r - uniq[-1] <= 1e-12 * (box[1] - box[0])
-                         or abs(float(f(0.5 * (r + uniq[-1])))) <= noise):
-                if abs(float(f(r))) < abs(float(f(uniq[-1]))):
-                    uniq[-1] = r
-                continue
-            uniq.append(r)
-        how = (f"numeric: sign changes of f on a {int(samples)}-point grid refined by the roots "
-               "of f''', f'' and f' (Rolle), then Brent's method")
-        return [[r] for r in uniq], how
-
-    def _roots_newton(self, f, boxes, samples):
-        from scipy import optimize
-
-        p = self._plain
-        fun = sp.lambdify([p["s"]], list(f), "numpy")
-        jac = sp.lambdify([p["s"]], f.jacobian(p["s"]).tolist(), "numpy")
-        axes = [np.linspace(lo, hi, samples) for lo, hi in boxes]
-        starts = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, self.n_dof)
-        lo = np.array([b[0] for b in boxes])
-        hi = np.array([b[1] for b in boxes])
-        size = float(np.max(hi - lo))
-        found = []
-        for x0 in starts:
-            sol = optimize.root(lambda x: np.asarray(fun(x), float),
-                                x0, jac=lambda x: np.asarray(jac(x), float), tol=1e-14)
-            x = sol.x
-            if not (sol.success and np.all(x >= lo - 1e-12) and np.all(x <= hi + 1e-12)):
-                continue
-            if all(np.max(np.abs(x - y)) > 1e-8 * size for y in found):
-                found.append(x)
-        found.sort(key=tuple)
-        how = (f"numeric: Newton's method from {samples}^{self.n_dof} = {len(starts)} starts "
-               "on a grid over the search box; a root whose basin holds no start can be missed")
-        return [list(x) for x in found], how
-
     def _equilibria_symbolic(self, f, parameters, inputs, left):
         p = self._plain
         try:
-            sols = sp.solve(list(f), p["s"], dict=True)
+            sols = sp.solve(list(f), p.coordinates, dict=True)
         except NotImplementedError as exc:
             raise ValueError(f"sympy cannot solve the equilibrium equations {list(f)}; give "
                              "numeric parameters for the numeric search") from exc
         out = []
         for sol in sols:
-            if any(si not in sol for si in p["s"]):
+            if any(si not in sol for si in p.coordinates):
                 continue
-            coords = {nm: sol[si] for nm, si in zip(self.coordinate_names, p["s"], strict=True)}
+            coords = {nm: sol[si] for nm, si in zip(self.coordinate_names, p.coordinates, strict=True)}
             K = self.symbolic_linearization(coords, parameters, inputs=inputs)["stiffness"]
             stability = None
             if not left:
-                eq = dict(zip(self.q, (float(sol[si]) for si in p["s"]), strict=True))
+                eq = dict(zip(self.q, (float(sol[si]) for si in p.coordinates), strict=True))
                 stability = self.linearize(eq, parameters, inputs=inputs, check=False).stability
             out.append(Equilibrium(coords, K, stability,
                                    "symbolic: sympy.solve (principal solutions only)"))
@@ -769,7 +880,7 @@ class LagrangeModel:
     def _channels(self, expr_matrix):
         """Input channels (symbol, name, kind) that appear in the given plain expressions."""
         free = set().union(*(e.free_symbols for e in expr_matrix))
-        return [val for val in self._plain["w"].values() if val[0] in free]
+        return [ch for ch in self._plain.channels.values() if ch.symbol in free]
 
     def _at(self, equilibrium, parameters, inputs):
         p = self._plain
@@ -779,7 +890,7 @@ class LagrangeModel:
             raise ValueError(f"equilibrium must be a dict coordinate -> value; got "
                              f"{equilibrium!r}")
         for k in eq:
-            if k not in p["s"]:
+            if k not in p.coordinates:
                 raise ValueError(f"equilibrium names {self._to_func(k)}, not one of the "
                                  f"coordinates {self.q}")
         if len(eq) != self.n_dof:
@@ -791,10 +902,9 @@ class LagrangeModel:
     def _check_numeric(self, *mats):
         p = self._plain
         left = set().union(*(e.free_symbols for m in mats for e in m))
-        left -= {*p["s"], *p["v"], *p["a"]}
+        left -= {*p.coordinates, *p.rates, *p.accelerations}
         if left:
-            names = sorted(str(self._to_func(x)) for x in left)
-            raise ValueError(f"parameters left unsubstituted: {names}")
+            raise _unsubstituted(str(self._to_func(x)) for x in left)
 
     @cached_property
     def _equations_compiled(self):
@@ -803,16 +913,16 @@ class LagrangeModel:
         p = self._plain
         f = self._plain_eom
         chans = self._channels(f)
-        rest = {x: 0 for x in (*p["v"], *p["a"])}
-        M, C, K = (f.jacobian(x).subs(rest) for x in (p["a"], p["v"], p["s"]))
-        E = (sp.Matrix.hstack(*[-sp.diff(f, c[0]) for c in chans]).subs(rest) if chans
+        rest = p.at_rest
+        M, C, K = (f.jacobian(x).subs(rest) for x in (p.accelerations, p.rates, p.coordinates))
+        E = (sp.Matrix.hstack(*[-sp.diff(f, ch.symbol) for ch in chans]).subs(rest) if chans
              else sp.zeros(self.n_dof, 0))
         odd = [m for m in (M, C, K, E) if m.has(sp.DiracDelta)]  # d sgn(v)/dv at v = 0
         terms = [list(sp.Add.make_args(fi)) for fi in f.subs(rest)]
         free = set().union(*(e.free_symbols for m in (M, C, K, E) for e in m),
-                           *(x.free_symbols for row in terms for x in row)) - set(p["s"])
+                           *(x.free_symbols for row in terms for x in row)) - set(p.coordinates)
         args = sorted(free, key=lambda x: str(self._to_func(x)))
-        fun = sp.lambdify([args, p["s"]], [M.tolist(), C.tolist(), K.tolist(), E.tolist(),
+        fun = sp.lambdify([args, p.coordinates], [M.tolist(), C.tolist(), K.tolist(), E.tolist(),
                                            terms], "numpy")
         return fun, args, chans, bool(odd)
 
@@ -820,30 +930,21 @@ class LagrangeModel:
         p = self._plain
         fun, args, chans, odd = self._equations_compiled
         if odd:
-            raise ValueError("the equations of motion are not differentiable at rest (a "
-                             "Coulomb friction term sgn(qdot) or |qdot|): no linear model")
-        inputs = {sym for sym, _, _ in p["w"].values()}
+            raise _not_differentiable()
+        inputs = {ch.symbol for ch in p.channels.values()}
         missing = [a for a in args if a not in values and a not in inputs]
         if missing:
-            names = sorted(str(self._to_func(x)) for x in missing)
-            raise ValueError(f"parameters left unsubstituted: {names}")
+            raise _unsubstituted(str(self._to_func(x)) for x in missing)
         try:
             vals = [float(values.get(a, 0)) for a in args]
         except TypeError as exc:
-            left = sorted(str(v) for a, v in values.items() if a in args and v.free_symbols)
-            raise ValueError(f"parameters left unsubstituted: {left}") from exc
-        M, C, K, E, terms = fun(vals, [float(eq[s]) for s in p["s"]])
+            raise _unsubstituted(str(v) for a, v in values.items()
+                                 if a in args and v.free_symbols) from exc
+        M, C, K, E, terms = fun(vals, [float(eq[s]) for s in p.coordinates])
         n = self.n_dof
-        out = [np.array(m, dtype=float).reshape(n, -1) for m in (M, C, K)]
+        M, C, K = (np.array(m, dtype=float).reshape(n, -1) for m in (M, C, K))
         E = np.array(E, dtype=float).reshape(n, len(chans))
-        return (*out, E, chans, self._residual(terms))
-
-    @staticmethod
-    def _residual(terms):
-        """Numeric values of each static equation's terms -> (|sum|, sum of |term|) per row."""
-        rows = [[complex(x) for x in row] for row in terms]
-        return (np.array([abs(sum(row)) for row in rows]),
-                np.array([sum(abs(x) for x in row) for row in rows]))
+        return _Linearization(M, C, K, E, chans, _residual(terms))
 
     def _not_equilibrium(self, residual, K, eq):
         """None if the point is an equilibrium, else the relative size of the residual.
@@ -856,7 +957,7 @@ class LagrangeModel:
         rel = np.divide(vals, scales, out=np.zeros_like(vals), where=scales > 0)
         if np.all(rel <= _RESIDUAL_TOL):
             return None
-        q = np.array([float(eq[si]) for si in self._plain["s"]])
+        q = np.array([float(eq[si]) for si in self._plain.coordinates])
         step = np.linalg.pinv(K) @ vals
         if np.all(np.abs(step) <= 1e-9 * np.maximum(1.0, np.abs(q))):
             return None
@@ -873,9 +974,10 @@ class LagrangeModel:
         """
         n = self.n_dof
         p = self._plain
-        s_, v_ = p["s"], p["v"]
+        s_, v_ = p.coordinates, p.rates
         zero_v = {v: 0 for v in v_}
-        params = {k: v for k, v in values.items() if k not in {c[0] for c in p["w"].values()}}
+        params = {k: v for k, v in values.items()
+                  if k not in {ch.symbol for ch in p.channels.values()}}
         inputs = {k: v for k, v in values.items() if k not in params}
 
         def plain(e):  # rates -> v, coordinates -> s, parameters -> numbers
@@ -885,7 +987,7 @@ class LagrangeModel:
         T, V, D, P = plain(T), plain(V), plain(D), plain(P)
         phi_sym = [sp.diff(P, v) + plain(fi) for v, fi in zip(v_, F, strict=True)]
         chans = self._channels(sp.Matrix(phi_sym))
-        op = {sym: inputs.get(sym, 0) for sym, _, _ in p["w"].values()}
+        op = {ch.symbol: inputs.get(ch.symbol, 0) for ch in p.channels.values()}
         phi = [f.subs(op) for f in phi_sym]
         self._check_numeric([T, V, D, *phi])
         Tq, Dq = T.subs(eq), D.subs(eq)  # numeric polynomials in the rates
@@ -914,19 +1016,18 @@ class LagrangeModel:
             return H
 
         if any(e.has(sp.Abs, sp.sign) and (e.free_symbols & set(v_)) for e in (Tq, Dq)):
-            raise ValueError("the equations of motion are not differentiable at rest (a "
-                             "Coulomb friction term sgn(qdot) or |qdot|): no linear model")
+            raise _not_differentiable()
         M = quadratic_form(Tq)
         C = quadratic_form(Dq) + np.array(
             [[num(sp.diff(a[i], s_[j]) - sp.diff(a[j], s_[i]) - sp.diff(phi[i], v_[j]))
               for j in range(n)] for i in range(n)])
         K = np.array([[num(sp.diff(W, s_[i], s_[j]) - sp.diff(phi[i], s_[j]))
                        for j in range(n)] for i in range(n)])
-        E = np.array([[num(sp.diff(phi_sym[i], c[0]).subs(op)) for c in chans]
+        E = np.array([[num(sp.diff(phi_sym[i], ch.symbol).subs(op)) for ch in chans]
                       for i in range(n)]).reshape(n, len(chans))
         static = sp.Matrix([sp.diff(W, s_[i]) - phi[i] for i in range(n)]).subs(zero_v)
         terms = [[term.subs(eq) for term in sp.Add.make_args(fi)] for fi in static]
-        return M, C, K, E, chans, self._residual(terms)
+        return _Linearization(M, C, K, E, chans, _residual(terms))
 
     def linearize(self, equilibrium, parameters=None, *, inputs=None, method: str = "auto",
                   check: bool = True) -> LinearModel:
@@ -974,10 +1075,11 @@ class LagrangeModel:
                              "time dependence; use method='equations'")
         eq, values = self._at(equilibrium, parameters, inputs)
         if applies and method != "equations":
-            M, C, K, E, chans, residual = self._linearize_energies(eq, values)
+            lin = self._linearize_energies(eq, values)
         else:
-            M, C, K, E, chans, residual = self._linearize_equations(eq, values)
-        off = self._not_equilibrium(residual, K, eq) if check else None
+            lin = self._linearize_equations(eq, values)
+        M, C, K, E = lin.mass, lin.damping, lin.stiffness, lin.input_matrix
+        off = self._not_equilibrium(lin.residual, K, eq) if check else None
         if off is not None:
             raise ValueError(f"the point {self._describe(eq)} is not an equilibrium: the static "
                              f"equations leave {off:.2g} of their terms' size (use "
@@ -989,11 +1091,11 @@ class LagrangeModel:
         if not np.any(M) and (C.shape != (self.n_dof,) * 2 or abs(np.linalg.det(C)) == 0):
             raise ValueError(f"a first-order model (zero mass) needs an invertible damping "
                              f"matrix; got {C.tolist()}")
-        return LinearModel(M, C, K, self._describe(eq), E, tuple(c[1] for c in chans),
-                           tuple(c[2] for c in chans), self.coordinate_names)
+        return LinearModel(M, C, K, self._describe(eq), E, tuple(ch.name for ch in lin.channels),
+                           tuple(ch.kind for ch in lin.channels), self.coordinate_names)
 
     def _describe(self, eq):
-        return {nm: float(eq[si]) for nm, si in zip(self.coordinate_names, self._plain["s"],
+        return {nm: float(eq[si]) for nm, si in zip(self.coordinate_names, self._plain.coordinates,
                                                      strict=True)}
 
     def symbolic_linearization(self, equilibrium, parameters=None, *, inputs=None) -> dict:
@@ -1018,18 +1120,18 @@ class LagrangeModel:
         eq, values = self._at(equilibrium, parameters, inputs)
         chans = self._channels(self._plain_eom)
         f = self._plain_eom
-        rest = {x: 0 for x in (*p["v"], *p["a"])}
-        op = {sym: values.get(sym, 0) for sym, _, _ in p["w"].values()}
+        rest = p.at_rest
+        op = {ch.symbol: values.get(ch.symbol, 0) for ch in p.channels.values()}
         params = {k: v for k, v in values.items() if k not in op}
 
         def at(m):
             return self._to_func(m.subs(rest).subs(params).subs(op).subs(eq))
 
-        B = (sp.Matrix.hstack(*[-sp.diff(f, c[0]) for c in chans]) if chans
+        B = (sp.Matrix.hstack(*[-sp.diff(f, ch.symbol) for ch in chans]) if chans
              else sp.zeros(self.n_dof, 0))
-        return {"mass": at(f.jacobian(p["a"])), "damping": at(f.jacobian(p["v"])),
-                "stiffness": at(f.jacobian(p["s"])), "input_matrix": at(B),
-                "input_names": tuple(c[1] for c in chans)}
+        return {"mass": at(f.jacobian(p.accelerations)), "damping": at(f.jacobian(p.rates)),
+                "stiffness": at(f.jacobian(p.coordinates)), "input_matrix": at(B),
+                "input_names": tuple(ch.name for ch in chans)}
 
     def linearizer(self, equilibrium, *, inputs=None):
         r"""A compiled function of the parameters that returns the linear models of a sweep.
@@ -1119,12 +1221,12 @@ class LagrangeModel:
         values = self._values(parameters)
         f = self._plain_eom.subs(values)
         chans = self._channels(self._plain_eom)
-        self._check_numeric(f.subs({c[0]: 0 for c in chans}).subs({self.t: 0}))
-        M = f.jacobian(p["a"])
+        self._check_numeric(f.subs({ch.symbol: 0 for ch in chans}).subs({self.t: 0}))
+        M = f.jacobian(p.accelerations)
         if not any(M):
             raise ValueError("nonlinear_system needs a mass matrix; this is a first-order model")
-        f0 = f.subs({x: 0 for x in p["a"]})
-        args = [self.t, p["s"], p["v"], [c[0] for c in chans]]
+        f0 = f.subs({x: 0 for x in p.accelerations})
+        args = [self.t, p.coordinates, p.rates, [ch.symbol for ch in chans]]
         Mf = sp.lambdify(args, M.tolist(), "numpy")
         ff = sp.lambdify(args, list(f0), "numpy")
         n = self.n_dof
@@ -1138,4 +1240,4 @@ class LagrangeModel:
         names = list(self.coordinate_names)
         return ct.nlsys(update, lambda t, x, u, params: x[:n],
                         states=names + [nm + "_dot" for nm in names],
-                        inputs=[c[1] for c in chans] or ["none"], outputs=names, name=name)
+                        inputs=[ch.name for ch in chans] or ["none"], outputs=names, name=name)

@@ -164,8 +164,8 @@ def test_ex_1_6_5_and_1_6_6_overhead_crane():
         assert_same(gf.force[0], tau)
         assert_same(gf.dissipative[0], -c * th.diff(t))
         assert gf.h[0] == 0
-        assert model.motion_inputs == [u]
-        assert model.force_inputs == ([fn("tau")] if motor else [])
+        assert model.motion_inputs == (u,)
+        assert model.force_inputs == ((fn("tau"),) if motor else ())
 
 
 def test_ex_1_9_1_and_1_10_1_crane_equilibria_and_frequencies():
@@ -266,7 +266,7 @@ def test_ex_1_6_8_actuator_equation():
     gf = model.generalized_forces()
     assert_same(gf.force[0], F * a * sp.cos(half))
     assert_same(gf.dissipative[0], -c * a**2 * th.diff(t) * sp.cos(half) ** 2)
-    assert model.force_inputs == [F] and model.motion_inputs == []
+    assert model.force_inputs == (F,) and model.motion_inputs == ()
 
 
 def test_ex_1_9_2_and_1_10_2_actuator_equilibria_and_erratum():
@@ -374,7 +374,7 @@ def test_ex_1_8_1_and_1_8_2_motor_cam_with_coulomb_friction():
     # Ex. 1.8.1: phi_C = -mu N (a + e sin psi) sgn(psidot), and its power is -Delta (F50)
     assert_same(gf.dissipative[0], -mu * N * (a + e * sp.sin(psi)) * sp.sign(psi.diff(t)))
     assert_same(gf.dissipative[0] * psi.diff(t), -model.D)
-    assert model.motion_inputs == [th]
+    assert model.motion_inputs == (th,)
 
 
 # --------------------------------------------------------------- Ex. 1.9.4, 1.10.4

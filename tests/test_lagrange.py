@@ -190,7 +190,10 @@ def test_numeric_search_finds_close_and_double_roots():
     # f'(1.001) = 3e-6 and f is evaluated to ~1e-15: the root is good to ~3e-10
     np.testing.assert_allclose(vals, [-2.0, 1.0, 1.001], rtol=0, atol=1e-9)
     # with f' alone (depth 1) the pair in one cell is missed: the refinement matters
-    one, _ = model._roots_one_dof(model._static_plain(None, None)[0], (-3.0, 3.0), 101, depth=1)
+    from mechlti.lagrange import _roots_one_dof
+
+    one, _ = _roots_one_dof(model._static_plain(None, None)[0], model._plain.coordinates[0],
+                            (-3.0, 3.0), 101, depth=1)
     assert len(one) < 3
     assert "Rolle" in eq[0].method
 
@@ -291,3 +294,24 @@ def test_coulomb_friction_has_no_linear_model():
     block = LagrangeModel([x], x.diff(t) ** 2 / 2, 10 * x**2 / 2, 0.3 * sp.Abs(x.diff(t)))
     with pytest.raises(ValueError, match=msg):
         block.linearize({"x": 0.0})
+
+
+def test_energies_are_read_only():
+    model, th, _ = pendulum()
+    for attr in ("T", "V", "D", "P", "forces", "q", "qd", "inputs"):
+        with pytest.raises(AttributeError):
+            setattr(model, attr, 0)
+    lin = model.linearize({"theta": 0.0}, {"m": 1.0, "l": 1.0, "g": 9.81, "c": 0.5})
+    assert lin.stiffness[0, 0] == pytest.approx(9.81)
+
+
+def test_channels_are_named():
+    from mechlti import models
+    from mechlti.lagrange import Channel
+
+    crane = models.overhead_crane(motor=True)
+    chans = list(crane._plain.channels.values())
+    assert all(isinstance(ch, Channel) for ch in chans)
+    assert [ch.name for ch in chans][:3] == ["u", "u_dot", "u_ddot"]
+    assert {ch.kind for ch in chans} == {"motion", "force"}
+
