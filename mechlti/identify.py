@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal, get_args
+from typing import Literal, NamedTuple, get_args
 
 import numpy as np
 from scipy import optimize
@@ -283,97 +283,144 @@ def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
     if cycles is not None and (isinstance(cycles, bool) or not isinstance(cycles, (int, np.integer))
                                or cycles < 1):
         raise ValueError(f"cycles must be a whole number >= 1; got {cycles!r}")
-    hint = "; fit_free_decay fits the closed form and handles every regime"
+    period, offset, noise = _decay_period(t, x)
+    ext = _extremes(t, x, period, noise)
+    if cycles is None:
+        delta, delta_std, method = _decrement_by_least_squares(ext)
+    else:
+        delta, delta_std, method = _decrement_between_peaks(ext, cycles)
+    if delta <= 0:
+        raise ValueError(f"the extremes do not decay (decrement {delta:.3g}): not a free decay "
+                         "of a damped system" + _USE_THE_FIT)
+    zeta = damping_ratio_from_decrement(delta)
+    dz = float(4 * np.pi**2 / (4 * np.pi**2 + delta**2) ** 1.5 * delta_std)
+    wd = 2 * np.pi / ext.period
+    return DecrementFit(
+        decrement=float(delta), decrement_std=float(delta_std), damping_ratio=float(zeta),
+        damping_ratio_std=dz, damped_frequency=wd,
+        natural_frequency=wd / math.sqrt((1 - zeta) * (1 + zeta)), offset=float(offset),
+        peaks_used=int(ext.times.size if cycles is None else 2), method=method,
+        peak_times=ext.times, peak_values=ext.amplitudes * ext.first_sign * (-1.0) ** ext.index)
+
+
+_USE_THE_FIT = "; fit_free_decay fits the closed form and handles every regime"
+
+
+class _Extremes(NamedTuple):
+    """The half-cycle extremes of a decay: amplitudes, times, half-cycle numbers, standard
+    errors, the sign of the first, and the damped period they fix."""
+
+    amplitudes: np.ndarray
+    times: np.ndarray
+    index: np.ndarray
+    std: np.ndarray
+    first_sign: float
+    period: float
+
+
+def _decay_period(t, x):
+    """Step 1: the damped period, the offset and the noise level, by Prony's method."""
     pr = _prony(t, x)
     if pr is None:
-        raise ValueError("no oscillation found in the record" + hint)
+        raise ValueError("no oscillation found in the record" + _USE_THE_FIT)
     lam, offset, noise = pr
     osc = lam[np.abs(lam.imag) > 0]
     if osc.size == 0:
         raise ValueError("the record does not oscillate (its dominant modes are real: "
-                         "critically damped or overdamped)" + hint)
+                         "critically damped or overdamped)" + _USE_THE_FIT)
     period = 2 * np.pi / float(np.max(np.abs(osc.imag)))
     if t[-1] - t[0] < period:
         raise ValueError(f"the record is shorter than one cycle: it spans {t[-1] - t[0]:.4g} s, "
-                         f"the period is about {period:.4g} s" + hint)
-    # extremes of e^(-sigma t) cos(wd t + phi) are exactly Td / 2 apart: predict them from
-    # the period and the phase of the first cycle, then refine by fits over whole periods
-    Td = period
+                         f"the period is about {period:.4g} s" + _USE_THE_FIT)
+    return period, offset, noise
+
+
+def _first_extreme(t, x, Td):
+    r"""The time of the first extreme with a whole period of data around it.
+
+    Extremes of :math:`e^{-\sigma t}\cos(\omega_d t + \phi)` are exactly Td/2 apart: the
+    phase of a fit over the first cycle places them.
+    """
     first, _ = _window_fit(t, x, t[0] + 0.5 * Td, 2 * np.pi / Td, 0.5 * Td)
     t_ref = t[0] + 0.5 * Td + math.atan2(first[1], first[0]) * Td / (2 * np.pi)
     while t_ref - 0.5 * Td >= t[0]:
         t_ref -= 0.5 * Td
     while t_ref - 0.5 * Td < t[0]:
-        t_ref += 0.5 * Td  # the first extreme with a whole period of data around it
-    sigma = 0.0  # decay rate, refined with the period: the window model becomes exact
-    for _ in range(4):
-        wd = 2 * np.pi / Td
-        amps, times, index, sig = [], [], [], []
-        n = 0
-        while t_ref + n * 0.5 * Td + 0.5 * Td <= t[-1]:
-            centre = t_ref + n * 0.5 * Td
-            coef, m = _window_fit(t, x, centre, wd, 0.5 * Td, sigma)
-            if m < 4:
-                raise ValueError(f"the record is sampled too coarsely: {m} samples per damped "
-                                 "period, at least 4 are needed" + hint)
-            r = math.hypot(coef[0], coef[1])
-            s_r = noise * math.sqrt(2.0 / m)
-            if r < 5.0 * s_r:
-                break  # the oscillation has sunk into the noise
-            if n == 0:
-                first_sign = math.copysign(1.0, coef[0])
-            sign = first_sign * (-1.0) ** n
-            # the fitted extreme lies where r cos(wd (tau - tau*)) peaks
-            tau_star = math.atan2(sign * coef[1], sign * coef[0]) / wd
-            amps.append(r)
-            times.append(centre + tau_star)
-            index.append(n)
-            sig.append(s_r)
-            n += 1
-        if len(amps) < 3:
-            raise ValueError(f"only {len(amps)} half cycle(s) stand above the noise, too few for "
-                             "a decrement (at least 3 are needed)" + hint)
-        slope, t_ref = np.polyfit(index, times, 1)
-        Td = 2.0 * float(slope)
-        wts = (np.asarray(amps) / np.asarray(sig)) ** 2
-        sigma = max(-float(np.polyfit(times, np.log(amps), 1, w=np.sqrt(wts))[0]), 0.0)
-    amp, times, index, sig = map(np.asarray, (amps, times, index, sig))
+        t_ref += 0.5 * Td
+    return t_ref
+
+
+def _half_cycles(t, x, t_ref, Td, sigma, noise):
+    """Step 3: fit each half cycle's extreme over the period centred on it, while the
+    amplitude stands 5 standard errors above the noise."""
     wd = 2 * np.pi / Td
-    values = amp * first_sign * (-1.0) ** index
-    c = offset
-    if cycles is not None:
-        later = np.flatnonzero(index == index[0] + 2 * cycles)
-        if later.size == 0:
-            raise ValueError(f"cycles = {cycles} needs the extreme {cycles} cycles after the "
-                             f"first; the record has {int(index[-1] - index[0]) // 2} cycles "
-                             "above the noise")
-        delta = math.log(amp[0] / amp[later[0]]) / cycles  # Eq. 2.29
-        delta_std = math.nan
-        method = f"peaks {cycles} cycles apart (Eq. 2.29)"
-    else:
-        # weighted least squares of ln(amplitude) against time: var(ln r) = (s_r / r)^2
-        wts = (amp / sig) ** 2
-        A = np.column_stack([times, np.ones_like(times)])
-        y = np.log(amp)
-        WA = A * wts[:, None]
-        cov = np.linalg.inv(A.T @ WA)
-        coef = cov @ (WA.T @ y)
-        delta = -coef[0] * Td  # zeta wn Td, Eq. 2.26
-        chi2 = float(np.sum(wts * (y - A @ coef) ** 2)) / max(times.size - 2, 1)
-        delta_std = math.sqrt(cov[0, 0] * max(chi2, 1.0)) * Td
-        method = f"weighted least squares over {times.size} half-cycle amplitudes"
-    if delta <= 0:
-        raise ValueError(f"the extremes do not decay (decrement {delta:.3g}): not a free decay "
-                         "of a damped system" + hint)
-    zeta = damping_ratio_from_decrement(delta)
-    dz = float(4 * np.pi**2 / (4 * np.pi**2 + delta**2) ** 1.5 * delta_std)
-    wd = 2 * np.pi / Td
-    return DecrementFit(
-        decrement=float(delta), decrement_std=float(delta_std), damping_ratio=float(zeta),
-        damping_ratio_std=dz, damped_frequency=wd,
-        natural_frequency=wd / math.sqrt((1 - zeta) * (1 + zeta)), offset=float(c),
-        peaks_used=int(times.size if cycles is None else 2), method=method,
-        peak_times=times, peak_values=values)
+    amps, times, index, sig = [], [], [], []
+    first_sign = 1.0
+    n = 0
+    while t_ref + n * 0.5 * Td + 0.5 * Td <= t[-1]:
+        centre = t_ref + n * 0.5 * Td
+        coef, m = _window_fit(t, x, centre, wd, 0.5 * Td, sigma)
+        if m < 4:
+            raise ValueError(f"the record is sampled too coarsely: {m} samples per damped "
+                             "period, at least 4 are needed" + _USE_THE_FIT)
+        r = math.hypot(coef[0], coef[1])
+        s_r = noise * math.sqrt(2.0 / m)
+        if r < 5.0 * s_r:
+            break  # the oscillation has sunk into the noise
+        if n == 0:
+            first_sign = math.copysign(1.0, coef[0])
+        sign = first_sign * (-1.0) ** n
+        tau_star = math.atan2(sign * coef[1], sign * coef[0]) / wd  # where r cos peaks
+        amps.append(r)
+        times.append(centre + tau_star)
+        index.append(n)
+        sig.append(s_r)
+        n += 1
+    if len(amps) < 3:
+        raise ValueError(f"only {len(amps)} half cycle(s) stand above the noise, too few for "
+                         "a decrement (at least 3 are needed)" + _USE_THE_FIT)
+    return _Extremes(np.asarray(amps), np.asarray(times), np.asarray(index), np.asarray(sig),
+                     first_sign, Td)
+
+
+def _extremes(t, x, period, noise, rounds: int = 4) -> _Extremes:
+    """Steps 2 to 4: the extremes, with the period and the decay rate refined together
+    (the window model becomes exact as they converge)."""
+    Td, sigma = period, 0.0
+    t_ref = _first_extreme(t, x, Td)
+    for _ in range(rounds):
+        ext = _half_cycles(t, x, t_ref, Td, sigma, noise)
+        slope, t_ref = np.polyfit(ext.index, ext.times, 1)
+        Td = 2.0 * float(slope)  # two half cycles per period
+        wts = (ext.amplitudes / ext.std) ** 2
+        sigma = max(-float(np.polyfit(ext.times, np.log(ext.amplitudes), 1,
+                                      w=np.sqrt(wts))[0]), 0.0)
+    return ext._replace(period=Td)
+
+
+def _decrement_by_least_squares(ext: _Extremes):
+    """Step 5: weighted least squares of ln(amplitude) against time, var(ln r) = (s_r/r)^2."""
+    wts = (ext.amplitudes / ext.std) ** 2
+    A = np.column_stack([ext.times, np.ones_like(ext.times)])
+    y = np.log(ext.amplitudes)
+    WA = A * wts[:, None]
+    cov = np.linalg.inv(A.T @ WA)
+    coef = cov @ (WA.T @ y)
+    delta = -coef[0] * ext.period  # zeta wn Td, Eq. 2.26
+    chi2 = float(np.sum(wts * (y - A @ coef) ** 2)) / max(ext.times.size - 2, 1)
+    delta_std = math.sqrt(cov[0, 0] * max(chi2, 1.0)) * ext.period
+    return delta, delta_std, f"weighted least squares over {ext.times.size} half-cycle amplitudes"
+
+
+def _decrement_between_peaks(ext: _Extremes, cycles: int):
+    """Step 5, the book's way: the first peak and the one ``cycles`` periods later (Eq. 2.29)."""
+    later = np.flatnonzero(ext.index == ext.index[0] + 2 * cycles)
+    if later.size == 0:
+        raise ValueError(f"cycles = {cycles} needs the extreme {cycles} cycles after the "
+                         f"first; the record has {int(ext.index[-1] - ext.index[0]) // 2} cycles "
+                         "above the noise")
+    delta = math.log(ext.amplitudes[0] / ext.amplitudes[later[0]]) / cycles  # Eq. 2.29
+    return delta, math.nan, f"peaks {cycles} cycles apart (Eq. 2.29)"
 
 
 def fit_free_decay(t, x) -> FreeDecayFit:

@@ -159,24 +159,8 @@ def _save(fig, folder, name, save_figure) -> str:
     return path
 
 
-def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
-    """Print the landing-gear study and write its figures into ``output_dir``.
-
-    Parameters
-    ----------
-    output_dir : str or os.PathLike, optional
-        Folder for the PNG files; created if missing.
-    echo : callable, optional
-        Where the text goes, one line per call.
-
-    Returns
-    -------
-    list of str
-        Paths of the figures written.
-    """
-    import control as ct
-
-    study = landing_gear_study()
+def _landing_gear_section(study: LandingGearStudy, echo) -> None:
+    """Part 1: the landing-gear numbers beside the book's."""
     s = study.system
     echo("mechlti tour: landing-gear design (Angeles, Example 2.3.2)")
     echo("")
@@ -195,7 +179,13 @@ def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
     echo("  (book: zeta 0.4304, omega_n 6.9609 rad/s, k 4939 kN/m, c 610.8 kN s/m,")
     echo("   f_M 6636 kN, x(t_M) 0.2956 m)")
     echo("")
-    # check the closed form against python-control's simulation of the same StateSpace
+
+
+def _control_section(study: LandingGearStudy, echo) -> None:
+    """Part 2: the closed form against python-control's simulation of the same StateSpace."""
+    import control as ct
+
+    s = study.system
     sys = s.ss(["displacement", "velocity"], name="landing_gear")
     t = np.linspace(0.0, 2.0, 2001)
     x0 = [-study.static_deflection, study.touchdown_velocity]
@@ -206,10 +196,14 @@ def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
          f"{sys.output_labels}, states {sys.state_labels}")
     echo(f"  closed form vs control.initial_response over 2 s: max |difference| = {diff:.2e}")
     echo("")
-    echo("Instrument design (Section 2.7.7): an accelerometer flat to 2 % up to 1 kHz,")
-    echo("and a mount isolating a 50 kg machine running at 30 Hz to 10 % transmissibility.")
+
+
+def _design_section(echo):
+    """Part 3: an accelerometer and an isolator designed to a specification (Section 2.7.7)."""
     from .instruments import design_accelerometer, design_isolator
 
+    echo("Instrument design (Section 2.7.7): an accelerometer flat to 2 % up to 1 kHz,")
+    echo("and a mount isolating a 50 kg machine running at 30 Hz to 10 % transmissibility.")
     acc = design_accelerometer(2 * math.pi * 1000.0, 0.02, mass=0.005)
     echo(f"  accelerometer: zeta = {acc.damping_ratio:.5f} (resonant peak exactly 1.02), "
          f"omega_n = {acc.natural_frequency:.1f} rad/s,")
@@ -221,36 +215,57 @@ def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
     echo(f"    static deflection {1e3 * iso.static_deflection:.2f} mm, peak transmissibility "
          f"{iso.resonant_transmissibility:.3f} when passing resonance")
     echo("")
+    return acc, iso
+
+
+def _zoh_section(study: LandingGearStudy, echo) -> None:
+    """Part 4: the book's zero-order hold against python-control's and scipy's."""
     from .discrete import compare_c2d
 
     echo("Zero-order hold from the book's transition matrix against python-control and scipy:")
-    for label, system, T in (("landing gear, T = 10 ms", s, 0.01),
+    for label, system, T in (("landing gear, T = 10 ms", study.system, 0.01),
                              ("critically damped, T = 1 ms",
                               SecondOrderSystem.from_natural_frequency(50.0, 1.0), 1e-3),
                              ("overdamped zeta = 20, T = 0.1 s",
                               SecondOrderSystem.from_natural_frequency(3.0, 20.0), 0.1)):
-        echo(f"  {label}:")
-        for line in str(compare_c2d(system, T)).splitlines()[1:]:
-            echo(f"  {line}")
+        d = compare_c2d(system, T)
+        echo(f"  {label}: relative differences of Phi, Gamma {d.phi_control_rel:.1e}, "
+             f"{d.gamma_control_rel:.1e} (control); {d.phi_scipy_rel:.1e}, "
+             f"{d.gamma_scipy_rel:.1e} (scipy)")
     echo("")
-    from . import coulomb, periodic
+    echo("More studies (periodic response, Coulomb friction, the Chapter 1 models) are the")
+    echo("scripts in examples/, one per worked example.")
+    echo("")
 
-    w0 = 100 * 2 * math.pi / 60
-    theta = 2 * np.pi * np.arange(8) / 8
-    slider = 0.1 * np.cos(theta) + 0.2 * np.sqrt(1 - 0.25 * np.sin(theta) ** 2)
-    coeffs = periodic.fourier_coefficients(slider, 2 * math.pi / w0, 4, convention="book")
-    housing = SecondOrderSystem.from_natural_frequency(250 * 2 * math.pi / 60, 0.2, mass=210.0)
-    force = periodic.transmitted_force(housing, coeffs.derivative(2).scaled(-10.0),
-                                       t=np.linspace(0, 2 * math.pi / w0, 6001))
-    echo("Periodic response (Ex. 2.8.6): the compressor passes to its foundation a force of")
-    echo(f"  harmonics {np.round(force.amplitudes, 3).tolist()} N, peak "
-         f"{force.response.max():.3f} N, rms {force.rms:.3f} N (book: peak 256.3 N)")
-    rest = coulomb.coulomb_response(1.0, 100.0, 1.0, [0.0], 0.105)
-    echo("Coulomb friction (Section 2.9): m = 1 kg, k = 100 N/m, friction 1 N, x0 = 0.105 m")
-    echo(f"  stops at {np.round(rest.rest_positions, 4).tolist()} m, for good after "
-         f"{rest.half_cycles} half cycles at t = {rest.stop_time:.4f} s")
-    echo("  (examples/plot_compressor_foundation.py and examples/plot_coulomb_decay.py plot them)")
-    echo("")
+
+def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
+    """Print a tour of mechlti and write its figures into ``output_dir``.
+
+    The tour prints, in order: the landing-gear design study of Example 2.3.2 beside the
+    book's numbers; the closed-form response against python-control's simulation of the
+    same ``StateSpace``; an accelerometer and an isolator designed to a specification
+    (Section 2.7.7); and the book's zero-order hold against ``control.sample_system`` and
+    ``scipy.signal.cont2discrete``. It writes the landing gear's figures, the unit-response
+    families of Figs. 2.22, 2.31 and 2.32, the magnification families of Figs. 2.38, 2.40,
+    2.43 and 2.45, and the two designs.
+
+    Parameters
+    ----------
+    output_dir : str or os.PathLike, optional
+        Folder for the PNG files; created if missing.
+    echo : callable, optional
+        Where the text goes, one line per call.
+
+    Returns
+    -------
+    list of str
+        Paths of the figures written.
+    """
+    study = landing_gear_study()
+    _landing_gear_section(study, echo)
+    _control_section(study, echo)
+    acc, iso = _design_section(echo)
+    _zoh_section(study, echo)
     os.makedirs(output_dir, exist_ok=True)
     written = _figures(study, os.fspath(output_dir))
     written += _design_figures(acc, iso, os.fspath(output_dir))
