@@ -72,14 +72,46 @@ def plain(value: Any) -> Any:
     return value
 
 
-@dataclass(frozen=True)
+def _same(a, b) -> bool:
+    """Equality that treats two NaNs as equal and arrays element by element."""
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return np.shape(a) == np.shape(b) and bool(np.array_equal(a, b, equal_nan=True))
+    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
+        return True
+    result = a == b
+    return bool(result) if not isinstance(result, np.ndarray) else bool(np.all(result))
+
+
+@dataclass(frozen=True, eq=False)
 class Result:
-    """Base of the frozen result dataclasses: ``to_dict()`` and an aligned ``str``."""
+    """Base of the frozen result dataclasses: ``to_dict()``, an aligned ``str`` and ``==``.
+
+    Subclasses are declared ``@dataclass(frozen=True, eq=False)`` so that this ``==``,
+    which compares array fields element by element, is the one used. Results are not
+    hashable (their fields may be arrays).
+    """
 
     # field name -> unit, printed after the value
     _units: ClassVar[dict[str, str]] = {}
     # field name -> label, where the label is not the name with spaces
     _labels: ClassVar[dict[str, str]] = {}
+
+    def __eq__(self, other) -> bool:
+        if type(other) is not type(self):
+            return NotImplemented
+        for f in fields(self):
+            a, b = getattr(self, f.name), getattr(other, f.name)
+            if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+                if not (np.shape(a) == np.shape(b) and np.array_equal(a, b, equal_nan=True)):
+                    return False
+            elif isinstance(a, dict) and isinstance(b, dict):
+                if a.keys() != b.keys() or any(not _same(a[k], b[k]) for k in a):
+                    return False
+            elif not _same(a, b):
+                return False
+        return True
+
+    __hash__ = None
 
     def to_dict(self) -> dict:
         """The fields as plain Python data (arrays as lists, complex as real and imag)."""

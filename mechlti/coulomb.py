@@ -4,7 +4,7 @@ r"""Mass and spring with Coulomb (dry) friction (Angeles, Section 2.9).
 two stops the mass is an undamped oscillator about the shifted centre
 :math:`-\Delta\,\mathrm{sgn}(\dot x)`, :math:`\Delta = \mu N/k`. Each half cycle takes
 :math:`\pi/\omega_n`; started from rest, the stops are at
-:math:`x_i = (-1)^i(x_0 - 2i\Delta)` (L3308): the amplitude falls by :math:`4\Delta` per
+:math:`x_i = (-1)^i(x_0 - 2i\Delta)` (end of Section 2.9): the amplitude falls by :math:`4\Delta` per
 cycle, linearly, not exponentially. Motion ends at the first stop inside the stick band
 :math:`|x| \le \Delta`, where the spring can no longer overcome friction (one friction
 coefficient, static equal to kinetic, as in the book).
@@ -29,7 +29,7 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class CoulombResponse(Result):
     """Response of the mass-spring with Coulomb friction.
 
@@ -155,10 +155,9 @@ def coulomb_response(mass, stiffness, friction_force, t, x0, v0=0.0) -> CoulombR
     :math:`-\mathrm{sgn}(x)` from rest), :math:`x = c + (x_i - c)\cos\omega_n\tau +
     (v_i/\omega_n)\sin\omega_n\tau` about :math:`c = -s\Delta` (Eqs. 2.217 to 2.220), up to the
     next zero of the velocity; there the mass stays if :math:`|x| \le \Delta`. From rest the
-    stops are :math:`x_i = (-1)^i(x_0 - 2i\Delta)` at :math:`t_i = i\pi/\omega_n` (L3308); a
+    stops are :math:`x_i = (-1)^i(x_0 - 2i\Delta)` at :math:`t_i = i\pi/\omega_n` (end of Section 2.9); a
     non-zero initial velocity and starts inside the stick band are handled the same way.
-    (The argument order puts ``t`` before ``x0`` and ``v0``, unlike the issue's sketch, so
-    that ``v0`` can keep its default.)
+    ``t`` comes before ``x0`` and ``v0`` so that ``v0`` can keep its default.
 
     References
     ----------
@@ -166,7 +165,8 @@ def coulomb_response(mass, stiffness, friction_force, t, x0, v0=0.0) -> CoulombR
 
     Examples
     --------
-    The catalog's case: m = 1 kg, k = 100 N/m, :math:`\mu N` = 1 N, x0 = 0.105 m.
+    m = 1 kg, k = 100 N/m, :math:`\mu N` = 1 N, x0 = 0.105 m: five half cycles, from the
+    stop rule of Section 2.9.
 
     >>> r = coulomb_response(1.0, 100.0, 1.0, [0.0], 0.105)
     >>> r.rest_positions.round(6).tolist(), r.half_cycles, round(r.stop_time, 6)
@@ -224,7 +224,7 @@ def coulomb_rest_positions(mass, stiffness, friction_force, x0, v0=0.0):
     -----
     From rest, :math:`x_i = (-1)^i(x_0 - 2i\Delta)`, :math:`t_i = i\pi/\omega_n`, for
     :math:`i = 1 .. F` with :math:`F = \lceil(|x_0|/\Delta - 1)/2\rceil` when
-    :math:`|x_0| > \Delta` (L3308; the stop rule formalised).
+    :math:`|x_0| > \Delta` (the stop rule of Section 2.9, formalised).
 
     Examples
     --------

@@ -146,7 +146,7 @@ def zoh_ss(system, sampling_time, *, name: str | None = None):
                  outputs=sys.output_labels, states=sys.state_labels, name=name)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class C2DComparison(Result):
     """Largest differences between mechlti's ZOH matrices and python-control's and scipy's.
 

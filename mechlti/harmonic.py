@@ -206,7 +206,7 @@ def transmissibility_phase(frequency_ratio, damping_ratio):
     return _v.finish(out, r0, z0)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Resonance(Result):
     """Peak of the magnification factor (floats, or arrays shaped like the damping ratio)."""
 
@@ -250,7 +250,7 @@ def resonance(damping_ratio) -> Resonance:
     return Resonance(_v.finish(ratio, z0), _v.finish(mag, z0))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class HalfPower(Result):
     """Half-power points of the magnification factor, in frequency ratios (floats, or arrays
     shaped like the damping ratio)."""
@@ -356,7 +356,8 @@ def _harmonic(kind, natural_frequency, damping_ratio, frequency, t, part):
     total = np.where(on, steady - free, 0.0)
     undamped = z == 0.0
     if np.any(undamped):
-        # Eqs. 2.133 and 2.143 without the cancellation near r = 1 (limit: Eq. at L2250)
+        # Eqs. 2.133 and 2.143 without the cancellation near r = 1 (the resonant limit of
+        # Section 2.7.3.3)
         eps = wn - w  # (wn^2 - w^2) = eps (wn + w)
         s = _sinc_over(eps, tt)  # sin(eps t / 2) / eps
         if kind == "cos":  # (cos wt - cos wn t) / (wn^2 - w^2)
@@ -394,7 +395,7 @@ def cosine_response(natural_frequency, damping_ratio, frequency, t, *, part: Par
     -----
     The total response is the steady state minus the free response from the steady
     state's initial values, :math:`x_C = x_p(t) - [e^{\mathbf At}\mathbf z_p(0)]_1`, which is
-    Eq. 2.130a for ζ < 1 and its counterparts for ζ >= 1 (L2199). Undamped (Eq. 2.133),
+    Eq. 2.130a for ζ < 1 and its counterparts for ζ >= 1 (Section 2.7.3.1). Undamped (Eq. 2.133),
     :math:`(\cos\omega t - \cos\omega_n t)/(\omega_n^2 - \omega^2)` is evaluated as a product
     of sines, exact through resonance, where it becomes
     :math:`t\sin(\omega_n t)/(2\omega_n)`. For light damping near resonance the steady
@@ -494,8 +495,9 @@ def bump_response(natural_frequency, damping_ratio, t, wavelength, speed, height
     with :math:`x_S, x_C` from :func:`sine_response` and :func:`cosine_response`, which
     are exact through the undamped resonance :math:`r = 1` (Fig. 2.49).
 
-    The book's text (L2696) writes :math:`\omega = 2\pi r/\lambda` with r the wheel radius,
-    and says the bump ends at :math:`t = \lambda/v`; the correct forms are
+    The book's text (Example 2.7.1, Section 2.7.8) writes :math:`\omega = 2\pi r/\lambda`
+    with r the wheel radius, and says the bump ends at :math:`t = \lambda/v`; the correct
+    forms are
     :math:`\omega = 2\pi v/\lambda` and :math:`t = \lambda/(2v)`.
 
     References

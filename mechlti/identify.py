@@ -43,7 +43,7 @@ _TWO_PI = 2.0 * np.pi
 # ----------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class DecrementFit(Result):
     """Logarithmic decrement of a free-decay record, and what follows from it.
 
@@ -66,7 +66,7 @@ class DecrementFit(Result):
     _units = {"damped_frequency": "rad/s", "natural_frequency": "rad/s"}
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class FreeDecayFit(Result):
     """Least-squares fit of the closed-form free response (plus an offset) to a record."""
 
@@ -98,7 +98,7 @@ class FreeDecayFit(Result):
                                                 self.x0, self.v0)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class HalfPowerResult(Result):
     """Natural frequency and damping ratio from the half-power points of an FRF."""
 
@@ -115,7 +115,7 @@ class HalfPowerResult(Result):
               "lower_frequency": "rad/s", "upper_frequency": "rad/s"}
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class FRFFit(Result):
     """Least-squares fit of a single-dof FRF to complex data."""
 

@@ -126,7 +126,7 @@ def _band_pass_half_width(zeta: float, eps: float, phase: float | None):
     return 1.0 / upper, upper
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Band(Result):
     """A frequency band [rad/s], with the matching frequency ratios."""
 
@@ -314,7 +314,7 @@ class Accelerometer(_Instrument):
 
 
 class Seismograph(_Instrument):
-    r"""Seismograph (displacement meter): z over base displacement (Section 2.7.7.4).
+    r"""Seismograph (displacement meter): z over base displacement (Section 2.7.7, Fig. 2.45).
 
     Parameters
     ----------
@@ -325,10 +325,11 @@ class Seismograph(_Instrument):
 
     Notes
     -----
-    :math:`\mu_Y = r^2\mu` and :math:`\phi_Y = \pi + \phi` (Section 2.7.7.4): a high-pass
+    :math:`\mu_Y = r^2\mu` and :math:`\phi_Y = \pi + \phi` (Section 2.7.7, Fig. 2.45): a high-pass
     instrument, and :math:`\mu_Y(r) = \mu_A(1/r)`, :math:`\phi_Y(r) = -\phi_A(1/r)`, so its
     band is the accelerometer's mirrored. The book's remark that the slopes of the
-    asymptotes differ by +20 dB/decade (L2638) does not hold: they differ by -40.
+    asymptotes differ by +20 dB/decade (the discussion of Fig. 2.45) does not hold: they
+    differ by -40.
 
     Examples
     --------
@@ -366,8 +367,10 @@ class VelocityMeter(_Instrument):
     :math:`\mu_V = r\mu`, :math:`\phi_V = \pi/2 + \phi` (Eq. 2.178). The curve peaks at r = 1
     with :math:`\mu_V = 1/(2\zeta)`, the nominal sensitivity; the book recommends heavy
     damping (ζ = 5, Fig. 2.44), which widens the band at the cost of sensitivity. Its
-    claimed band "0.2 to 10 ω_n" for ζ = 5 is the -0.9 dB band; the -3 dB band is
-    [0.099, 10.1]
+    useful range "from 0.2 ω_n to about 10 ω_n" for ζ = 5 is not a band of constant
+    deviation: relative to the mid-band value :math:`\mu_V(1)`, the reading is -0.90 dB at
+    r = 0.2 and -2.97 dB at r = 10 (:math:`\mu_V(r) = \mu_V(1/r)`). The -0.9 dB band is
+    [0.2, 5] and the -3 dB band [0.099, 10.1]
 
     Examples
     --------
@@ -406,7 +409,7 @@ class VelocityMeter(_Instrument):
 # ----------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class InstrumentDesign(Result):
     """An instrument designed to a specification (SI units, frequencies in rad/s).
 
@@ -651,7 +654,7 @@ def design_velocity_meter(min_frequency, max_frequency, amplitude_error, *, damp
     return _make_design("velocity meter", inst, inst.usable_band(eps, phase), eps, phase, mass)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class IsolatorDesign(Result):
     """A vibration isolator (SI units, frequencies in rad/s)."""
 

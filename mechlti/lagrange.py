@@ -213,7 +213,7 @@ def _residual(terms) -> tuple:
             np.array([sum(abs(x) for x in row) for row in rows]))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class GeneralizedForces(Result):
     r"""The parts of the book's governing equation :math:`m\ddot q + h = \phi_p + \phi_m +
     \phi_f + \phi_d` (Eqs. 1.36 to 1.39), one entry per coordinate (sympy matrices).
@@ -237,7 +237,7 @@ class GeneralizedForces(Result):
         return self.potential + self.motion + self.force + self.dissipative
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class LinearModel(Result):
     r"""Linear model about an equilibrium,
     :math:`\mathbf M\delta\ddot{\mathbf q} + \mathbf C\delta\dot{\mathbf q} + \mathbf K\delta\mathbf q
@@ -408,7 +408,7 @@ class LinearModel(Result):
                      outputs=_labels([coords[i] for i in idx], ("displacement",)), name=name)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class LinearSweep(Result):
     """Linear models over a sweep of parameter values: arrays of shape (..., n, n) and
     (..., n, p), broadcast over the parameter arrays."""
@@ -440,7 +440,7 @@ class LinearSweep(Result):
                              f"sweep has {self.mass.shape[-1]}")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Equilibrium(Result):
     """An equilibrium state :math:`\\dot{\\mathbf q} = 0` (Eq. 1.46).
 

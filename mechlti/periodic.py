@@ -34,7 +34,7 @@ __all__ = [
 Convention = Literal["dft", "book"]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class FourierCoefficients(Result):
     """Coefficients of :math:`a_0 + \\sum_{k=1}^{K} a_k\\cos k\\omega_0 t + b_k\\sin k\\omega_0 t`.
 
@@ -126,8 +126,10 @@ def fourier_coefficients(f, period, harmonics, *, convention: Convention = "dft"
     harmonics : int
         Number of harmonics K, >= 1; from N samples at most :math:`\lfloor N/2\rfloor` [-]
     convention : {"dft", "book"}, optional
-        For samples only. ``"dft"``: the standard trigonometric interpolation, with the
-        Nyquist coefficient :math:`a_{N/2} = \frac1N\sum(-1)^j f_j` (N even).
+        How samples are turned into coefficients; validated for a callable too, whose
+        coefficients are exact and the same under either convention. ``"dft"``: the
+        standard trigonometric interpolation, with the Nyquist coefficient
+        :math:`a_{N/2} = \frac1N\sum(-1)^j f_j` (N even).
         ``"book"``: the book's Eqs. 2.190 to 2.192, which use :math:`\frac2N` there, twice
         the standard value; Table 2.1 is computed this way.
     endpoint : bool, optional
@@ -174,6 +176,7 @@ def fourier_coefficients(f, period, harmonics, *, convention: Convention = "dft"
     K = int(harmonics)
     start = _v.scalar(t0, "t0")
     w0 = 2.0 * np.pi / T
+    conv = _convention(convention)
     if callable(f):
 
         def value(t):
@@ -196,7 +199,6 @@ def fourier_coefficients(f, period, harmonics, *, convention: Convention = "dft"
         b = np.array([2 / T * quad(lambda t, k=k: value(t) * np.sin(k * w0 * t))
                       for k in range(1, K + 1)])
         return FourierCoefficients(a0, a, b, T, "exact")
-    conv = _convention(convention)
     y = _v.real(f, "f")
     if y.ndim != 1:
         raise ValueError(f"f must be a callable or a 1-D array of samples; got shape {y.shape}")
@@ -307,7 +309,7 @@ def rms(f, period=None):
     return float(np.sqrt(np.mean(y * y)))
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class PeriodicResponse(Result):
     r"""Steady-state response to a periodic input, harmonic by harmonic.
 

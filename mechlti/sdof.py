@@ -855,7 +855,7 @@ def total_response(natural_frequency, damping_ratio, t, f, x0, v0, *, derivative
 # ----------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class StepMetrics(Result):
     """Step-response figures of a second-order system, relative to the final value.
 

@@ -122,14 +122,14 @@ def _siso_polynomials(system, what: str):
     return num, den
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class ForceStepMetrics(sdof.StepMetrics):
     """:class:`mechlti.sdof.StepMetrics` of a response to a step of force, final value 1/k."""
 
     _units = {**sdof.StepMetrics._units, "final_value": "m/N"}
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class SystemSummary(Result):
     """What :meth:`SecondOrderSystem.summary` reports (SI units, frequencies in rad/s)."""
 

@@ -24,7 +24,7 @@ __all__ = ["LandingGearStudy", "landing_gear_study", "run_tour"]
 
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class LandingGearStudy(Result):
     """Results of the landing-gear study (Ex. 2.3.2); SI units."""
 

@@ -16,24 +16,46 @@ from mechlti.tour import landing_gear_study
 G = 9.81
 
 
+def _coasting_distance(vessel, v0, t):
+    """Distance a vessel coasts on linear drag from speed v0: v0 tau (1 - e^{-t/tau})."""
+    return v0 * vessel.step_response(t) / vessel.input_gain  # v0 * h_S(t), a = 1/tau
+
+
 def test_ex_2_2_1_tugboat_and_barge_no_collision():
-    # no collision iff tau_B < tau_T: the barge (ahead) slows faster... the gap between
-    # tug (behind) and barge d(t) = d0 + v0 [tau_T (1 - e^{-t/tau_T}) - ...] must stay >= d0
-    # when the tug stops first. Barge tau_B = m_B/c_B, tug tau_T = m_T/c_T.
+    # The tug tows, so it is ahead and the barge follows at the cable's length d0. After
+    # the cable breaks each coasts on its own drag (tau = m/c). The barge gains on the tug
+    # by x_B - x_T, which grows monotonically to v0 (tau_B - tau_T): with tau_B <= tau_T
+    # the gap never closes, whatever d0.
     barge = FirstOrderSystem.from_mass_damper(mass=5e5, damping=5e4)  # tau 10 s
     tug = FirstOrderSystem.from_mass_damper(mass=2e5, damping=1e4)  # tau 20 s
     t = np.linspace(0, 200, 2001)
     v0 = 3.0
-    # distance travelled = v0 tau (1 - e^{-t/tau}) = v0 * h_S(t) with a = 1/tau
-    d_barge = v0 * barge.step_response(t) / barge.input_gain
-    d_tug = v0 * tug.step_response(t) / tug.input_gain
+    gain = _coasting_distance(barge, v0, t) - _coasting_distance(tug, v0, t)
     assert barge.free_response(5.0, v0) == pytest.approx(v0 * np.exp(-0.5))
-    assert np.all(d_tug - d_barge >= 0)  # tau_B < tau_T: the tug catches up
     assert barge.time_constant < tug.time_constant
+    assert np.all(gain <= 0)  # the barge falls back: no collision
+
+
+def test_ex_2_2_1_converse_the_barge_catches_up():
+    # tau_B > tau_T: the barge gains up to v0 (tau_B - tau_T) = 30 m on the tug; it hits
+    # the tug iff the cable is shorter than that
+    barge = FirstOrderSystem.from_mass_damper(mass=4e5, damping=2e4)  # tau 20 s
+    tug = FirstOrderSystem.from_mass_damper(mass=1e5, damping=1e4)  # tau 10 s
+    v0 = 3.0
+    t = np.linspace(0, 400, 40001)
+    gain = _coasting_distance(barge, v0, t) - _coasting_distance(tug, v0, t)
+    assert np.all(np.diff(gain) >= 0)
+    assert gain[-1] == pytest.approx(v0 * (barge.time_constant - tug.time_constant), rel=1e-6)
+    for cable, collides in ((20.0, True), (40.0, False)):
+        assert bool(np.any(gain >= cable)) is collides
+    # the collision time for a 20 m cable, from the closed form, agrees with the sampled one
+    hit = optimize.brentq(lambda s: float(_coasting_distance(barge, v0, s)
+                                          - _coasting_distance(tug, v0, s)) - 20.0, 1.0, 400.0)
+    assert t[np.argmax(gain >= 20.0)] == pytest.approx(hit, abs=0.01)
 
 
 def test_ex_2_3_1_elevator():
-    # The solution uses 5000 + 12 x 750 = 14000 N (erratum E8) and k = 1000 kN/m.
+    # The solution uses 5000 + 12 x 750 = 14000 N (docs/errata.md, Ex. 2.3.1) and k = 1000 kN/m.
     k = 1e6
     m = 14000 / G
     cab = SecondOrderSystem(m, 0.0, k)
@@ -56,11 +78,11 @@ def test_ex_2_3_1_elevator():
     # points costs at most 1e-8 relative)
     assert w1 == pytest.approx(1.4824, abs=5e-5)
     assert w2 == pytest.approx(0.3706, abs=5e-5)
-    # with the statement's own data, 4905 + 12 x 735.75 = 13734 N (erratum E8)
+    # with the statement's own data, 4905 + 12 x 735.75 = 13734 N (docs/errata.md, Ex. 2.3.1)
     cab2 = SecondOrderSystem(13734 / G, 0.0, k)
     assert cab2.natural_frequency == pytest.approx(26.726, abs=5e-4)
     assert 4 * G / cab2.natural_frequency == pytest.approx(1.4682, abs=5e-5)
-    # erratum E9: 200 kN/m raises w by sqrt(5), not 25; 25x needs k / 625 = 1.6 kN/m
+    # Ex. 2.3.1 (docs/errata.md): 200 kN/m raises w by sqrt(5), not 25; 25x needs k / 625 = 1.6 kN/m
     assert G / SecondOrderSystem(m, 0, 2e5).natural_frequency == pytest.approx(0.8287, abs=5e-5)
     assert (SecondOrderSystem(m, 0, 1.6e3).natural_frequency
             == pytest.approx(cab.natural_frequency / 25, rel=1e-12))
@@ -80,7 +102,7 @@ def test_ex_2_3_2_landing_gear():
     assert s.static_deflection == pytest.approx(0.2024, abs=1e-4)
     assert s.peak_displacement == pytest.approx(0.2956, abs=2e-4)
     assert s.peak_force / 1e3 == pytest.approx(6636, abs=0.5)
-    assert s.peak_time == pytest.approx(0.05900, abs=5e-6)  # catalog golden value
+    assert s.peak_time == pytest.approx(0.05900, abs=5e-6)  # the closed form's value to the printed digits
 
 
 def test_ex_2_3_2_landing_gear_peak_force_by_python_control():
@@ -109,7 +131,7 @@ def test_ex_2_3_3_suspension_cresting_a_slope():
     w_fly = optimize.brentq(lambda w: reaction(0.0, w), 1, 200, xtol=1e-12)
     assert w_fly == pytest.approx(55.2006, abs=5e-5)
     assert w_fly * 3.6 == pytest.approx(198.7, abs=0.05)
-    # (c) stationary points of f_R (index from 0, erratum E7): 0.5303, 1.2374, 1.9445 s
+    # (c) stationary points of f_R (index from 0; docs/errata.md, Ex. 2.3.3): 0.5303, 1.2374, 1.9445 s
     def slope(t):
         h = 1e-6
         return (reaction(t + h, 1.0) - reaction(t - h, 1.0)) / (2 * h)
@@ -123,8 +145,18 @@ def test_ex_2_3_3_suspension_cresting_a_slope():
     x2 = car.free_response(roots[1], 0.0, alpha)
     assert x1 == pytest.approx(3.0169e-4, abs=5e-9)
     assert x2 == pytest.approx(-1.3037e-5, abs=5e-10)
-    # f_R(t1) = m (0.011910 w + g); the book prints 0.1191 (erratum E5)
+    # f_R(t1) = m (0.011910 w + g); the book prints 0.1191 (docs/errata.md, Ex. 2.3.3)
     assert reaction(roots[0], 1.0) - G == pytest.approx(0.011910, abs=5e-7)
+    # f_R'' at a stationary point is m wn^4 x / (1 - 4 zeta^2) = -1558.55 m x (the book
+    # prints -19.739 x; docs/errata.md): the sign rule sgn f_R'' = -sgn x holds either way
+    coefficient = wn**4 / (1 - 4 * zeta**2)
+    assert coefficient == pytest.approx(-1558.55, abs=5e-3)
+    for ti in roots:  # f_R''/m = -(wn^2 a + 2 zeta wn j): acceleration a, jerk j from the ODE
+        x = car.free_response(ti, 0.0, alpha)
+        v = car.free_response(ti, 0.0, alpha, derivative=1)
+        acc = -2 * zeta * wn * v - wn**2 * x
+        jerk = -2 * zeta * wn * acc - wn**2 * v
+        assert -(wn**2 * acc + 2 * zeta * wn * jerk) == pytest.approx(coefficient * x, rel=1e-9)
 
 
 def test_ex_2_4_1_fluid_clutch():
@@ -144,15 +176,20 @@ def test_ex_2_4_2_test_pad():
     assert delta == pytest.approx(0.29632, abs=5e-6)
     zeta = damping.damping_ratio_from_decrement(delta)
     assert zeta == pytest.approx(0.04711, abs=5e-6)
+    # the book writes "zeta ~ delta / 2 pi = 0.04711": delta / 2 pi is 0.04716, and 0.04711
+    # is Eq. 2.27's exact zeta (docs/errata.md)
+    assert delta / (2 * np.pi) == pytest.approx(0.04716, abs=5e-6)
+    assert damping.damping_ratio_from_decrement(delta, approximate=True) == pytest.approx(
+        0.04716, abs=5e-6)
     wn = np.pi / np.sqrt(1 - zeta**2)  # damped period 2 s
     assert wn == pytest.approx(3.1451, abs=5e-5)
     # maximum excursion: first zero of x' = v1 j_D
     t1 = optimize.brentq(lambda t: sdof.doublet_response(wn, zeta, t), 0.1, 1.0, xtol=1e-14)
     assert t1 == pytest.approx(0.4850, abs=5e-5)
     # x' = 0 where tan(wd t1) = sqrt(1 - zeta^2)/zeta = 21.2033; the book prints 21.1843
-    # and from it 87.2974 deg, which belongs to zeta = 0.04715 (erratum E10)
+    # and from it 87.2974 deg, which belongs to zeta = 0.04715 (docs/errata.md, Ex. 2.4.2)
     assert np.tan(np.pi * t1) == pytest.approx(np.sqrt(1 - zeta**2) / zeta, rel=1e-10)
-    zb = 0.04711  # the book's rounded zeta gives the catalog's 21.2033
+    zb = 0.04711  # the book's rounded zeta gives 21.2033
     assert np.sqrt(1 - zb**2) / zb == pytest.approx(21.2033, abs=5e-5)
     assert np.degrees(np.pi * t1) == pytest.approx(87.2974, abs=3e-3)
     x_max = v1 * sdof.impulse_response(wn, zeta, t1)

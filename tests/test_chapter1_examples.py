@@ -3,8 +3,8 @@
 Each model in mechlti.models is built from the kinematics; the book's printed equations
 are typed here and compared at random points (all symbols, coordinates, rates and inputs
 drawn at random), which checks the identity without relying on sympy's simplification.
-Numbers carry the digits the catalog prints (ch1-modeling.md, section 6), so tolerances are
-half a unit of the last printed digit.
+Reference numbers are the examples' data worked to six or more digits from the book's
+printed equations; tolerances are half a unit of the last digit given.
 """
 
 import numpy as np
@@ -53,7 +53,7 @@ def fn(name):
 
 # ---------------------------------------------------------------- Ex. 1.5.1, 1.6.1 - 1.6.3
 def test_ex_1_5_1_crank_spring_torque():
-    # catalog R4: tau/(k l^2) at 45 deg, the peak at 65.068 deg, zero at 120 deg
+    # Ex. 1.5.1: tau/(k l^2) at 45 deg, the peak at 65.068 deg, zero at 120 deg
     assert elements.crank_spring_torque(np.radians(45), 1.0, 1.0) == pytest.approx(0.324423,
                                                                                  abs=5e-7)
     from scipy import optimize
@@ -112,7 +112,7 @@ def test_ex_1_6_3_and_1_9_5_epicyclic_train():
     th = model.q[0]
     m, M, a, b = (sym(model, n) for n in "m M a b".split())
     cO, cC = sym(model, "c_O"), sym(model, "c_C")
-    # Ex. 1.6.3: Delta = [c_C + (a/b)^2 c_O] thetadot^2 / 2; catalog R9
+    # Ex. 1.6.3: Delta = [c_C + (a/b)^2 c_O] thetadot^2 / 2
     assert_same(model.D, (cC + (a / b) ** 2 * cO) * th.diff(t) ** 2 / 2)
     # Ex. 1.9.5: T = (2m + 9M)(a - b)^2 thetadot^2 / 12, Lagrange (2m + 9M)(a-b)^2 thdd / 6 = 0
     assert_same(model.T, (2 * m + 9 * M) * (a - b) ** 2 * th.diff(t) ** 2 / 12)
@@ -169,7 +169,7 @@ def test_ex_1_6_5_and_1_6_6_overhead_crane():
 
 
 def test_ex_1_9_1_and_1_10_1_crane_equilibria_and_frequencies():
-    # catalog R5 (g = 9.81, l = 1): theta_E = 0, 17.0042, 45 deg; wn = 3.836014, 3.922716,
+    # Ex. 1.9.1 with g = 9.81, l = 1: theta_E = 0, 17.0042, 45 deg; wn = 3.836014, 3.922716,
     # 4.561815 rad/s; rod up unstable; no damping, so rod down is marginally stable
     model = models.overhead_crane()
     par = {"M": 5.0, "m": 1.0, "l": 1.0, "c": 0.0, "g": 9.81}
@@ -218,7 +218,7 @@ def test_ex_1_6_7_eccentric_plate_equation():
 
 
 def test_ex_1_9_3_eccentric_plate_equilibria_erratum():
-    # catalog R7: b = a/2, d = 3a/2: psi_E = 0, 138.5904, 180, 221.4096 deg. The book says the
+    # Ex. 1.9.3 with b = a/2, d = 3a/2: psi_E = 0, 138.5904, 180, 221.4096 deg. The book says the
     # two roots at cos(psi) = -3/4 "are not equilibrium configurations"; they are roots of
     # Eq. 1.46 and equilibria of this model, unstable (k_E = -0.875 m g a), and reported so.
     model = models.eccentric_plate()
@@ -234,7 +234,7 @@ def test_ex_1_9_3_eccentric_plate_equilibria_erratum():
 
 
 def test_ex_1_10_3_eccentric_plate_frequencies():
-    # catalog R8: a = 1, b = 0.5, d = 1.5, m = 1, I_C = 0.5, g = 9.81
+    # with a = 1, b = 0.5, d = 1.5, m = 1, I_C = 0.5, g = 9.81
     model = models.eccentric_plate()
     par = {"m": 1.0, "I_C": 0.5, "a": 1.0, "b": 0.5, "d": 1.5, "g": 9.81}
     wn = [model.linearize({"psi": q}, par).natural_frequency for q in (0.0, np.pi)]
@@ -258,7 +258,7 @@ def test_ex_1_6_8_actuator_equation():
     th, F = model.q[0], fn("F")
     m, a, k, c, g = (sym(model, n) for n in "m a k c g".split())
     half = th / 2
-    # the consistent form (catalog): phi_d = -c a^2 thetadot cos^2(theta/2), from the book's
+    # the consistent form (docs/errata.md, Ex. 1.6.8): phi_d = -c a^2 thetadot cos^2(theta/2), from the book's
     # own Delta; the printed -c a thetadot cos(theta/2) is dimensionally wrong (erratum)
     book = (m * a**2 / 3 * th.diff(t, 2) + a * ((2 * k * a - m * g) * sp.sin(half) - k * a)
             * sp.cos(half) + c * a**2 * th.diff(t) * sp.cos(half) ** 2 - F * a * sp.cos(half))
@@ -270,7 +270,7 @@ def test_ex_1_6_8_actuator_equation():
 
 
 def test_ex_1_9_2_and_1_10_2_actuator_equilibria_and_erratum():
-    # catalog R6: m g / (k a) = 2 - sqrt(2), F = 0: theta_E = 90, 180, 270 deg; at 90 and 270:
+    # with m g / (k a) = 2 - sqrt(2), F = 0: theta_E = 90, 180, 270 deg; at 90 and 270:
     # wn = 1.029884 sqrt(k/m), zeta = 0.728238 c / sqrt(k m); at 180: k_E/m_E = -0.621320 k/m.
     # Book erratum: its zeta carries an extra 1/a; the consistent zeta does not depend on a.
     model = models.actuator()
@@ -333,7 +333,7 @@ def test_ex_1_6_10_first_order_clutch():
     model = models.hydraulic_clutch()
     th, w = model.q[0], fn("omega")
     k, c = sym(model, "k"), sym(model, "c")
-    # thetadot = -(k/c) theta + omega(t), catalog R11
+    # thetadot = -(k/c) theta + omega(t) (Ex. 1.6.10)
     assert_same(model.equations_of_motion()[0] / c, th.diff(t) + k / c * th - w)
     lin = model.linearize({"theta": 0.0}, {"k": 30.0, "c": 2.0})
     assert lin.first_order and lin.stability == "asymptotically stable"
@@ -412,7 +412,7 @@ def test_ex_1_10_4_hanging_mass():
 
 def test_exercise_1_5_transport_links():
     # the normalised model Exercise 1.5 gives: thdd + (12/5) c/(m l^2) thd
-    # + (2g/(5l))(4 sin th - 3 cos th) = 0; catalog R13: theta_E = 36.8699, 216.8699 deg,
+    # + (2g/(5l))(4 sin th - 3 cos th) = 0: theta_E = 36.8699, 216.8699 deg,
     # wn = sqrt(2 g / l) at the first, the second unstable
     th = fn("theta")
     c, m, ell, g = sp.symbols("c m l g", positive=True)
@@ -512,3 +512,31 @@ def test_routes_and_sweep_agree_on_the_eccentric_plate(a, b_frac, d, m, ic, at_p
     if not at_pi:  # the closed form of Ex. 1.10.3, any b
         wn2 = m * 9.81 * (a**2 + (a - b_frac * a) * d) / ((a - b_frac * a) * (ic + m * (a + d)**2))
         assert fast.stiffness[0, 0] / fast.mass[0, 0] == pytest.approx(wn2, rel=1e-11)
+
+
+# ---------------------------------------------------------------- Exercise 1.15, the hint
+def test_exercise_1_15_hint_and_the_equilibrium_search():
+    # The hint says y = -m x meets y = sin x away from 0 iff m <= 1. The line meets it iff
+    # -m lies in the range of sin(x)/x away from 0, [-0.217234, 1): for m > 0, iff
+    # m <= 0.21723 (docs/errata.md). The equilibria of V = -cos x + m x^2 / 2 are those
+    # roots, and the search finds the pair that appears at the critical m.
+    from scipy import optimize
+
+    res = optimize.minimize_scalar(lambda x: np.sin(x) / x, bracket=(3.5, 4.5, 5.5), tol=1e-12)
+    m_crit = -res.fun
+    assert m_crit == pytest.approx(0.21723, abs=5e-6)
+    x = fn("x")
+    m = sp.Symbol("m", positive=True)
+    model = LagrangeModel([x], x.diff(t) ** 2 / 2, -sp.cos(x) + m * x**2 / 2)
+    below = model.equilibria({"m": m_crit * (1 - 1e-5)}, search=(-8.0, 8.0))
+    above = model.equilibria({"m": m_crit * (1 + 1e-5)}, search=(-8.0, 8.0))
+    assert [round(e["x"], 8) for e in above] == [0.0]
+    roots = np.array([e["x"] for e in below])
+    assert roots.size == 5 and roots[2] == 0.0
+    np.testing.assert_allclose(np.sin(roots) + m_crit * (1 - 1e-5) * roots, 0.0, atol=1e-12)
+    # the close pair straddles the tangency point x = 4.4934 (the first minimum of sin x/x)
+    assert roots[3] < res.x < roots[4] and roots[4] - roots[3] < 0.05
+    assert [e.stability for e in below[3:]] == ["unstable", "marginally stable"]
+    # m = 1, where the hint draws the line, has only the root at 0
+    assert [e["x"] for e in model.equilibria({"m": 1.0}, search=(-8.0, 8.0))] == [0.0]
+

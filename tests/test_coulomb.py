@@ -58,8 +58,8 @@ def test_against_event_driven_integration(x0, v0):
     [(0.105, [-0.085, 0.065, -0.045, 0.025, -0.005], 5), (0.125, None, 6),
      (0.035, [-0.015, -0.005], 2), (0.005, [], 0), (0.1, [-0.08, 0.06, -0.04, 0.02, 0.0], 5)],
 )
-def test_catalog_case(x0, rests, F):
-    # catalog §2.12: m = 1 kg, k = 100 N/m, mu N = 1 N (Delta = 0.01 m, wn = 10 rad/s)
+def test_stops_from_rest(x0, rests, F):
+    # Section 2.9: m = 1 kg, k = 100 N/m, mu N = 1 N (Delta = 0.01 m, wn = 10 rad/s)
     r = coulomb.coulomb_response(1.0, 100.0, 1.0, [0.0, 100.0], x0)
     assert r.half_cycles == F
     if rests is not None:

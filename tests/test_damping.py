@@ -23,7 +23,7 @@ def test_golden_decrements(zeta, delta):
 def test_decrement_book_examples():
     # Ex. 2.3.2: second peak 5 % of the first -> delta = 2.9957, zeta = 0.4304
     assert damping.damping_ratio_from_decrement(np.log(20)) == pytest.approx(0.4304, abs=5e-5)
-    # Ex. 2.4.2: delta = ln(4.4)/5 -> exact 0.04711, approximate delta/(2 pi) 0.04716 (E10)
+    # Ex. 2.4.2: delta = ln(4.4)/5 -> exact 0.04711, approximate delta/(2 pi) 0.04716 (docs/errata.md)
     d = np.log(4.4) / 5
     assert damping.damping_ratio_from_decrement(d) == pytest.approx(0.04711, abs=5e-6)
     assert damping.damping_ratio_from_decrement(d, approximate=True) == pytest.approx(

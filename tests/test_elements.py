@@ -8,8 +8,8 @@ from hypothesis import strategies as st
 from mechlti import elements
 
 
-def test_catalog_reference_values():
-    # ch1 catalog R1, R2, R3 (derived there from Eqs. 1.9 to 1.18, 1.41)
+def test_reference_values():
+    # Eqs. 1.9 to 1.18 evaluated by hand
     assert elements.in_series(1000.0, 3000.0) == pytest.approx(750.0, rel=1e-15)
     assert elements.in_parallel(1000.0, 3000.0) == 4000.0
     assert elements.axial_stiffness(1e-4, 200e9, 2.0) == pytest.approx(1.0e7, rel=1e-15)
@@ -24,7 +24,8 @@ def test_catalog_reference_values():
                                                         (np.sqrt(2), 0.875, 3.0, 0.0),
                                                         (2.0, 1.25, 5.0, -1.0)])
 def test_belleville_table(hd, f_half, slope0, slope1):
-    # catalog F12 table (derived): F/F0 at xi = 0.5, dF/dxi / F0 at xi = 0 and 1
+    # the Belleville spring's force law (Section 1.5), evaluated: F/F0 at xi = 0.5,
+    # dF/dxi / F0 at xi = 0 and 1
     h, d, f0 = 2e-3, 2e-3 / hd, 500.0
     assert elements.belleville_force(0.5 * h, h, d, f0) / f0 == pytest.approx(f_half, abs=1e-12)
     assert elements.belleville_force(h, h, d, f0) == pytest.approx(f0, rel=1e-15)

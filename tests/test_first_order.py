@@ -15,7 +15,7 @@ def test_golden_unit_responses():
     assert first_order.step_response(0.4, 1) == pytest.approx(0.8241998849, abs=5e-11)
     assert first_order.ramp_response(0.4, 1) == pytest.approx(0.4395002877, abs=5e-11)
     assert first_order.step_response(0.4, 5) == pytest.approx(2.1616617919, abs=5e-11)
-    # Eq. 2.62 as extracted, r/a - (1 - e^{-at})/a, would give 10.34 here (erratum E4)
+    # Eq. 2.62 as extracted, r/a - (1 - e^{-at})/a, would give 10.34 here (docs/errata.md)
     assert first_order.ramp_response(0.4, 5) == pytest.approx(7.0958455202, abs=5e-11)
 
 

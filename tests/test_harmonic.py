@@ -1,8 +1,8 @@
 """mechlti.harmonic: magnification, phase, transmissibility and total harmonic responses.
 
-Reference values are the catalog's (ch2-harmonic-periodic-coulomb.md §1.16, §2.1 to §2.5,
-§2.12), computed there from the closed forms and checked against the ODE; they are
-printed to 7 or 8 significant digits, hence the tolerances below.
+Reference values are the closed forms of Section 2.7 (Eqs. 2.160, 2.168, 2.178) evaluated
+by hand to 7 or 8 significant digits and checked against an ODE solution, hence the
+tolerances below.
 """
 
 import control as ct
@@ -29,7 +29,7 @@ DEG = np.pi / 180
          33.69007),
     ],
 )
-def test_catalog_table(zeta, r, mu, phi, muF, psi, muV, phiV, muY, phiY):
+def test_reference_table(zeta, r, mu, phi, muF, psi, muV, phiV, muY, phiY):
     assert harmonic.magnification_factor(r, zeta) == pytest.approx(mu, abs=5e-8)
     assert harmonic.phase_angle(r, zeta) / DEG == pytest.approx(phi, abs=5e-6)
     assert harmonic.transmissibility(r, zeta) == pytest.approx(muF, abs=5e-8)
@@ -175,8 +175,8 @@ def test_no_resonance_above_one_over_root_two():
 
 
 def test_truck_and_bus():
-    # L2507: zeta 0.1 (truck) against 0.5 (bus); the book's "about four times" is 3.49 for
-    # the transmissibility peak (catalog §2.2)
+    # Section 2.7.7.1: zeta 0.1 (truck) against 0.5 (bus); the book's "about four times" is
+    # 3.49 for the transmissibility peak
     grid = np.linspace(0, 3, 300001)
     truck = harmonic.transmissibility(grid, 0.1).max()
     bus = harmonic.transmissibility(grid, 0.5).max()

@@ -32,7 +32,7 @@ def decay_record(zeta, snr_db, *, wn=2 * np.pi, offset=0.2, samples_per_period=4
 @pytest.mark.parametrize("zeta, snr, tol", [(z, 40, 0.02) for z in (0.001, 0.01, 0.05, 0.1, 0.2)]
                          + [(z, 20, 0.10) for z in (0.001, 0.01, 0.05, 0.1)])
 def test_fit_decrement_round_trip(zeta, snr, tol):
-    # the criteria: zeta within 2 % (40 dB) and 10 % (20 dB), wn within 0.5 %.
+    # the accuracy targets: zeta within 2 % (40 dB) and 10 % (20 dB), wn within 0.5 %.
     # At 20 dB a decay with zeta = 0.2 keeps only 4 half cycles above the noise, too few
     # for wn to 0.5 %: fit_free_decay is the method there (tested below)
     for _ in range(2):
@@ -121,7 +121,7 @@ def test_fit_free_decay_round_trip_20db(zeta):
     # zeta within 10 %; wn within 0.5 % where the record holds that much information. The
     # Cramer-Rao bound of these records (an unbiased estimator can do no better) is a
     # relative std of wn of 0.004 % at zeta = 0.01, 0.12 % at 0.1, 0.56 % at 0.3, 0.35 % at
-    # 0.6 (400 samples per period) and 7.3 % at 0.9: the 0.5 % cannot be met there
+    # 0.6 (400 samples per period) and 7.3 % at 0.9: a 0.5 % target cannot be met there
     # by any method. The fit is held to max(0.5 %, 4 bound-sigmas) and to its own reported
     # standard deviation, which matches the bound
     spp = 40 if zeta <= 0.3 else 400

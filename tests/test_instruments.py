@@ -2,8 +2,9 @@
 
 Each design is verified the way a user would: evaluate the python-control transfer
 function of the designed instrument over the claimed band and check the error bound, then
-just outside the band and check that it fails. Reference numbers: catalog §1.16 (derived
-there, not in the book), printed to 5 decimals.
+just outside the band and check that it fails. Reference numbers are derived from the
+magnification factors of Section 2.7.7 (the design procedures are not in the book), to 5
+decimals.
 """
 
 import control as ct
@@ -100,6 +101,13 @@ def test_velocity_meter_book_case():
     assert vm.magnification(5.0) == pytest.approx(0.0901523, abs=5e-8)
     assert vm.magnification(10.0) == pytest.approx(0.0710651, abs=5e-8)
     assert vm.phase(0.2) == pytest.approx(np.radians(25.64), abs=5e-5)
+    # the book's useful range 0.2 to 10 wn: -0.90 dB at r = 0.2 but -2.97 dB at r = 10,
+    # relative to the mid-band value; the -0.9 dB band is [0.2, 5] (docs/errata.md)
+    db = 20 * np.log10(np.array([vm.magnification(0.2), vm.magnification(10.0)]) / 0.1)
+    np.testing.assert_allclose(db, [-0.9005, -2.9669], atol=5e-5)
+    near = vm.usable_band(1 - vm.magnification(0.2) / 0.1)
+    assert (near.low_ratio, near.high_ratio) == (pytest.approx(0.2, rel=1e-9),
+                                                 pytest.approx(5.0, rel=1e-9))
     band = vm.usable_band(1 - 1 / np.sqrt(2))  # -3 dB
     assert band.low_ratio == pytest.approx(0.09902, abs=5e-6)
     assert band.high_ratio == pytest.approx(10.0990, abs=5e-5)

@@ -40,7 +40,7 @@ def test_pendulum_equation_and_linear_models():
 def test_overhead_crane_example_1_9_1_and_1_10_1():
     # slender rod (mass m, length ell) pinned to a cart with prescribed position u(t): the
     # cart acceleration a tilts the equilibrium to tan(theta_E) = a/g; rod down is
-    # marginally stable (no damping) with wn = sqrt(3 sqrt(a^2 + g^2) / (2 ell)); catalog R5
+    # marginally stable (no damping) with wn = sqrt(3 sqrt(a^2 + g^2) / (2 ell)) (Ex. 1.9.1)
     th, u = dynamicsymbols("theta u")
     m, ell, g = sp.symbols("m l g", positive=True)
     T = m * u.diff(t) ** 2 / 2 - m * ell / 2 * u.diff(t) * th.diff(t) * sp.cos(th) \
@@ -98,7 +98,7 @@ def test_double_pendulum_against_sympy_mechanics():
 
 
 def test_stability_rule_erratum():
-    # ch1 catalog R14; the book's Eq. 1.54 calls (c > 0, k = 0) asymptotically stable
+    # the book's Eq. 1.54 calls (c > 0, k = 0) asymptotically stable
     cases = [((1, 1), "asymptotically stable"), ((1, 0), "marginally stable"),
              ((0, 1), "marginally stable"), ((0, 0), "unstable"), ((-1, 1), "unstable"),
              ((1, -1), "unstable")]

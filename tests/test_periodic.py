@@ -19,7 +19,7 @@ def samples(N):
 
 
 def test_table_2_1_book_convention():
-    # Table 2.1, reproduced to 14 digits by the book's formulas (catalog §2.10)
+    # Table 2.1, reproduced to 14 digits by the book's formulas (Eqs. 2.189 to 2.191)
     c2 = periodic.fourier_coefficients(samples(2), 2 * np.pi, 1, convention="book")
     assert (c2.a0, c2.a[0]) == pytest.approx((200.0, 200.0), abs=1e-11)
     c4 = periodic.fourier_coefficients(samples(4), 2 * np.pi, 2, convention="book")
@@ -44,7 +44,7 @@ def test_standard_and_exact_coefficients():
     got = [exact.a0, exact.a[0], exact.a[1], exact.a[3], exact.a[5], exact.a[7]]
     expected = [186.843091534, 100.0, 13.3888214, -0.2401634, 0.0086187, -0.00038667]
     for g, e, tol in zip(got, expected, [5e-10, 1e-10, 5e-8, 5e-8, 5e-8, 5e-9], strict=True):
-        assert g == pytest.approx(e, abs=tol)  # half a unit of the catalog's last digit
+        assert g == pytest.approx(e, abs=tol)  # half a unit of the table's last digit
     # trigonometric interpolation is exact at the samples
     c = periodic.fourier_coefficients(samples(8), 2 * np.pi, 4)
     np.testing.assert_allclose(periodic.fourier_series(c, 2 * np.pi * np.arange(8) / 8),
@@ -60,7 +60,7 @@ def test_shifted_samples_rotate():
 
 
 def test_table_2_2_rms():
-    # coefficients of sqrt(1 - rho^2 sin^2) = (s - a cos)/b; Sigma of Table 2.2 (catalog)
+    # coefficients of sqrt(1 - rho^2 sin^2) = (s - a cos)/b; Sigma of Table 2.2
     def sigma(N, conv):
         th = 2 * np.pi * np.arange(N) / N
         g = (samples(N) - A * np.cos(th)) / B  # sampled directly, as the book does
@@ -82,12 +82,65 @@ def test_table_2_2_rms():
 
 
 def test_examples_2_8_1_and_2_8_3():
-    c = periodic.fourier_coefficients(lambda t: np.sin(t) ** 2, np.pi, 3)  # w0 = 2
+    # Ex. 2.8.1: sin^2(w0 t) = 1/2 - cos(2 w0 t)/2 over the book's period 2 pi / w0: a2 = -1/2
+    c = periodic.fourier_coefficients(lambda t: np.sin(t) ** 2, 2 * np.pi, 4)
+    np.testing.assert_allclose([c.a0, *c.a, *c.b], [0.5, 0, -0.5, 0, 0, 0, 0, 0, 0],
+                               atol=1e-13)
+    # over its own period pi the same function has w0 = 2, and the book's a2 appears as a1
+    c = periodic.fourier_coefficients(lambda t: np.sin(t) ** 2, np.pi, 3)
     np.testing.assert_allclose([c.a0, *c.a, *c.b], [0.5, -0.5, 0, 0, 0, 0, 0], atol=1e-13)
     sq = periodic.fourier_coefficients(lambda t: 1.0 if (t % 1.0) < 0.5 else -1.0, 1.0, 3)
     assert sq.b[0] == pytest.approx(1.2732395, abs=5e-8)
     assert sq.b[2] == pytest.approx(0.4244132, abs=5e-8)
     assert abs(sq.b[1]) < 1e-8
+
+
+def _square_wave(t, T=1.0):
+    return 1.0 if (t % T) < 0.5 * T else -1.0
+
+
+def test_example_2_8_2_train_of_alternating_impulses():
+    # f = sum (-1)^i delta(t - i T/2) is half the derivative of the square wave (the
+    # book's route (i) of Ex. 2.8.3 read backwards): a_k = 4/T for odd k, 0 for even k
+    T = 1.0
+    sq = periodic.fourier_coefficients(_square_wave, T, 7)
+    train = sq.derivative(1).scaled(0.5)
+    expected = np.where(np.arange(1, 8) % 2 == 1, 4.0 / T, 0.0)
+    np.testing.assert_allclose(train.a, expected, atol=5e-6)
+    np.testing.assert_allclose(train.b, 0.0, atol=1e-8)
+    assert train.a0 == 0.0
+
+
+def test_example_2_8_4_pyramid():
+    # pyr(x) = 1/2 int_0^x [1 + sq] = x/2 + a lambda-periodic part whose series is
+    # lambda/8 - (lambda/pi^2) sum cos(2 pi (2k-1) x / lambda) / (2k-1)^2
+    lam = 2.0
+
+    def pyramid(x):
+        n, r = divmod(x, lam)
+        return n * lam / 2 + min(r, lam / 2)
+
+    c = periodic.fourier_coefficients(lambda x: pyramid(x) - x / 2, lam, 6)
+    k = np.arange(1, 7)
+    expected = np.where(k % 2 == 1, -lam / (np.pi**2 * k**2), 0.0)
+    assert c.a0 == pytest.approx(lam / 8, abs=1e-11)
+    np.testing.assert_allclose(c.a, expected, atol=1e-10)
+    np.testing.assert_allclose(c.b, 0.0, atol=1e-10)
+    # its derivative is the square wave over two, term by term
+    sq = periodic.fourier_coefficients(lambda x: _square_wave(x, lam), lam, 6)
+    np.testing.assert_allclose(c.derivative(1).b, 0.5 * sq.b, atol=1e-8)
+
+
+def test_example_2_8_5_truncation_of_the_peak():
+    # the N_h = 4 series from the book's coefficients (Table 2.1) at theta = 0, where
+    # s = a + b = 300 mm: 299.7598, 0.080 % low (the book says "less than 0.01 %")
+    c8 = periodic.fourier_coefficients(samples(8), 2 * np.pi, 4, convention="book")
+    peak = periodic.fourier_series(c8, 0.0)
+    assert peak == pytest.approx(299.7598, abs=5e-5)
+    assert 100 * (300 - peak) / 300 == pytest.approx(0.080, abs=5e-4)
+    # the standard coefficients interpolate: exact at the sample theta = 0
+    std = periodic.fourier_coefficients(samples(8), 2 * np.pi, 4)
+    assert periodic.fourier_series(std, 0.0) == pytest.approx(300.0, rel=1e-14)
 
 
 def test_derivative_and_scaling():
@@ -104,7 +157,7 @@ def test_derivative_and_scaling():
 
 
 def test_example_2_8_6_compressor_foundation():
-    # catalog §2.11: Table 2.1 N_h = 4 coefficients (book convention), m = 10 kg piston,
+    # Ex. 2.8.6: Table 2.1 N_h = 4 coefficients (book convention), m = 10 kg piston,
     # M = 200 kg housing, omega_n = 26.1799 rad/s (250 rpm, rounded as in the book), zeta 0.2,
     # 100 rpm; transmitted force printed to 4 to 7 digits
     m, M, wn, zeta = 10.0, 200.0, 26.1799, 0.2
@@ -119,7 +172,7 @@ def test_example_2_8_6_compressor_foundation():
         assert F.amplitudes[k] == pytest.approx(expected, abs=tol)
     assert F.amplitudes[2] < 1e-9
     np.testing.assert_allclose(np.degrees(F.phases[[0, 1]]), [-1.6940, -23.8890], atol=5e-5)
-    # the fourth harmonic's force coefficient is negative: psi_4 + 180 deg (catalog note)
+    # the fourth harmonic's force coefficient is negative: psi_4 + 180 deg
     assert np.degrees(F.phases[3]) == pytest.approx(-125.0746 + 180, abs=5e-4)
     i_max, i_min = np.argmax(F.response), np.argmin(F.response)
     assert F.response[i_max] == pytest.approx(256.307, abs=5e-4)
@@ -184,6 +237,12 @@ def test_bad_input():
     with pytest.raises(ValueError, match=r"convention must be one of \('dft', 'book'\); got "
                                          r"'fft'"):
         periodic.fourier_coefficients(np.ones(4), 1.0, 1, convention="fft")
+    with pytest.raises(ValueError, match=r"convention must be one of \('dft', 'book'\); got "
+                                         r"'fft'"):
+        periodic.fourier_coefficients(np.cos, 2 * np.pi, 1, convention="fft")
+    same = [periodic.fourier_coefficients(np.cos, 2 * np.pi, 2, convention=c) for c in
+            ("dft", "book")]
+    assert same[0] == same[1]
     with pytest.raises(ValueError, match=r"period must be finite and > 0; got -1.0"):
         periodic.fourier_coefficients(np.ones(4), -1.0, 1)
     with pytest.raises(ValueError, match=r"a harmonic of the input hits the undamped natural "

@@ -12,11 +12,17 @@ def _readme() -> str:
 
 
 def test_readme_python_blocks_run():
+    # the blocks hold their own asserts; check what they leave behind too
     text = _readme()
     blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
     assert blocks
+    names = {}
     for block in blocks:
-        exec(compile(block, "README.md", "exec"), {})
+        exec(compile(block, "README.md", "exec"), names)
+    gear = names["gear"]
+    assert (gear.natural_frequency, gear.damping_ratio, gear.regime) == (5.0, 0.2, "underdamped")
+    assert names["phi"].shape == (501, 2, 2)
+    assert names["acc"].band.high > 0 and abs(names["acc"].worst_amplitude_error - 0.02) < 1e-9
 
 
 def test_readme_quick_start_has_two_commands():
@@ -30,8 +36,11 @@ def test_readme_quick_start_has_two_commands():
 def test_docs_python_blocks_run():
     import glob
 
+    ran = 0
     for path in sorted(glob.glob(os.path.join(REPO, "docs", "*.md"))):
         with open(path, encoding="utf-8") as fh:
             blocks = re.findall(r"```python\n(.*?)```", fh.read(), flags=re.S)
         for block in blocks:
             exec(compile(block, os.path.basename(path), "exec"), {})
+            ran += 1
+    assert ran >= 1

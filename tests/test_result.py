@@ -36,9 +36,12 @@ def test_every_public_result_is_a_frozen_result(cls):
 
 
 def test_no_namedtuple_results_remain():
+    # lagrange.Channel is a descriptor of an input channel, not a result
     for module in MODULES:
         for name in getattr(module, "__all__", []):
             obj = getattr(module, name)
+            if obj is lagrange.Channel:
+                continue
             assert not (inspect.isclass(obj) and issubclass(obj, tuple)), f"{module.__name__}.{name}"
 
 
@@ -75,3 +78,15 @@ def test_to_dict_is_plain_and_round_trips_through_json():
 ])
 def test_format_value(value, unit, text):
     assert format_value(value, unit) == text
+
+
+def test_results_compare_by_value_with_arrays():
+    a = harmonic.resonance(np.array([0.1, 0.9]))
+    b = harmonic.resonance(np.array([0.1, 0.9]))
+    assert a == b  # nan entries (no peak at 0.9) compare equal
+    assert a != harmonic.resonance(np.array([0.2, 0.9]))
+    assert harmonic.resonance(0.1) == harmonic.resonance(0.1)
+    assert a != harmonic.half_power_bandwidth(0.1)
+    with pytest.raises(TypeError):
+        hash(a)
+

@@ -17,7 +17,7 @@ from scipy import integrate, linalg
 
 from mechlti import first_order, sdof
 
-TOL = 1e-12  # the target against 50-digit mpmath
+TOL = 1e-12  # the accuracy target against 50-digit mpmath
 
 UNIT = {"impulse": 1, "step": 2, "ramp": 3, "doublet": 0}
 FUNC = {
@@ -187,8 +187,8 @@ def test_against_control_forced(ct, zeta):
 
 
 # ---------------------------------------------------------------------------------------
-# golden values (ch2-time-response catalog §7, computed from the closed forms and
-# verified there against expm and python-control; printed to 10 decimals -> atol 5e-11)
+# golden values (the closed forms evaluated with 50-digit mpmath and checked against
+# scipy.linalg.expm and python-control; 10 decimals -> atol 5e-11)
 # ---------------------------------------------------------------------------------------
 
 
@@ -219,7 +219,7 @@ def test_golden_unit_responses_underdamped():
 
 def test_doublet_is_not_the_book_form():
     # Eq. 2.76a as printed equals [e^{At}]_11 (0.6597 at t = 0.5); the corrected doublet
-    # response is the derivative of the impulse response (erratum E1)
+    # response is the derivative of the impulse response (docs/errata.md, Eq. 2.76a)
     wn, zeta, t = 2.0, 0.5, 0.5
     printed = sdof.transition_matrix(wn, zeta, t)[0, 0]
     assert printed == pytest.approx(0.6597, abs=5e-5)
@@ -233,7 +233,7 @@ def test_doublet_is_not_the_book_form():
 def test_golden_critical_overdamped_undamped():
     assert sdof.impulse_response(2, 1, 1) == pytest.approx(0.1353352832, abs=5e-11)
     assert sdof.step_response(2, 1, 1) == pytest.approx(0.1484985376, abs=5e-11)
-    # Eq. 2.82 as printed gives 0 here (erratum E2); the corrected form gives 0.0677
+    # Eq. 2.82 as printed gives 0 here (docs/errata.md); the corrected form gives 0.0677
     assert sdof.ramp_response(2, 1, 1) == pytest.approx(0.0676676416, abs=5e-11)
     assert sdof.ramp_response(2, 1, 2) == pytest.approx(0.2637367292, abs=5e-11)
     assert sdof.doublet_response(2, 1, 1) == pytest.approx(-0.1353352832, abs=5e-11)
@@ -249,7 +249,7 @@ def test_golden_critical_overdamped_undamped():
 
 @pytest.mark.parametrize("zeta, expected", [(0.2, 0.2527647), (1.0, 0.1457732), (2.5, 0.1457166)])
 def test_golden_total_response_callable(zeta, expected):
-    # catalog §3.11: f = sin 3t + 0.5, x0 = 0.3, v0 = -1.2, wn = 2, at t = 3.7 (7 decimals)
+    # f = sin 3t + 0.5, x0 = 0.3, v0 = -1.2, wn = 2, at t = 3.7 (7 decimals)
     x = sdof.total_response(2.0, zeta, 3.7, lambda s: np.sin(3 * s) + 0.5, 0.3, -1.2)
     assert x == pytest.approx(expected, abs=5e-8)
 
@@ -393,7 +393,7 @@ def test_broadcasting_shapes():
 
 
 def test_thruster_pulse_golden():
-    # Ex. 2.5.1 with the catalog's golden parameters (zeta 0.1, wn 2 pi, T 0.3 s, F0/m 1):
+    # Ex. 2.5.1 with the parameters (zeta 0.1, wn 2 pi, T 0.3 s, F0/m 1):
     # peak displacement 0.0353613 (7 digits)
     t = np.linspace(0, 3, 30001)
     x = sdof.pulse_response(2 * np.pi, 0.1, t, 0.3)
