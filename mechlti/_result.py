@@ -8,7 +8,8 @@ declares the unit of each field once, in ``_units``; the base gives it
   once the non-finite floats are encoded;
 * ``__str__``: an aligned two-column table, one row per scalar field, with units; a
   nested result contributes its rows prefixed by the field's label, or one row when it
-  defines ``_inline``; an array field shows its shape.
+  defines ``_inline``; an array field shows its shape, except the 1-D fields named in
+  ``_columns``, which are printed as the columns of a table (a modal table, say).
 
 The model is python-control's single ``TimeResponseData``: one type, one way to print,
 one way to export. The command line prints ``str(result)`` and, with ``--json``,
@@ -95,6 +96,8 @@ class Result:
     _units: ClassVar[dict[str, str]] = {}
     # field name -> label, where the label is not the name with spaces
     _labels: ClassVar[dict[str, str]] = {}
+    # 1-D fields of one length printed as the columns of a table after the scalar rows
+    _columns: ClassVar[tuple[str, ...]] = ()
 
     def __eq__(self, other) -> bool:
         if type(other) is not type(self):
@@ -127,6 +130,8 @@ class Result:
     def _rows(self) -> list[tuple[str, str]]:
         rows = []
         for f in fields(self):
+            if f.name in self._columns:
+                continue
             value = getattr(self, f.name)
             label = self._label(f.name)
             if isinstance(value, Result):
@@ -143,9 +148,32 @@ class Result:
                 rows.append((label, format_value(value, self._units.get(f.name, ""))))
         return rows
 
+    def _table(self) -> list[str]:
+        if not self._columns:
+            return []
+        heads = []
+        for name in self._columns:
+            unit = self._units.get(name, "")
+            heads.append(self._label(name) + (f" [{unit}]" if unit else ""))
+        cols = [[format_value(v) for v in getattr(self, name)] for name in self._columns]
+        body = [[str(i + 1) for i in range(len(cols[0]))]] + cols
+        heads = ["#"] + heads
+        widths = [max(len(h), *(len(x) for x in c)) if c else len(h)
+                  for h, c in zip(heads, body, strict=True)]
+        lines = ["  ".join(h.rjust(w) for h, w in zip(heads, widths, strict=True))]
+        for r in range(len(body[0])):
+            lines.append("  ".join(c[r].rjust(w) for c, w in zip(body, widths, strict=True)))
+        return lines
+
     def __str__(self) -> str:
         rows = self._rows()
-        if not rows:
+        table = self._table()
+        if not rows and not table:
             return type(self).__name__
-        width = max(len(k) for k, _ in rows)
-        return "\n".join(f"{k:<{width}}  {v}" for k, v in rows)
+        out = []
+        if rows:
+            width = max(len(k) for k, _ in rows)
+            out = [f"{k:<{width}}  {v}" for k, v in rows]
+        if table:
+            out += ([""] if out else []) + table
+        return "\n".join(out)

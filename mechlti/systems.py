@@ -25,7 +25,7 @@ from typing import Literal, get_args
 import numpy as np
 
 from . import _validation as _v
-from . import damping, first_order, sdof
+from . import damping, first_order, modal, sdof
 from ._constants import G
 from ._result import Result
 from .damping import Regime
@@ -1101,6 +1101,138 @@ class MultiDofSystem:
                      inputs=input_names,
                      outputs=_labels([coords[i] for i in idx], names),
                      states=_labels(coords, ("displacement", "velocity")), name=name)
+
+    # ---- modal analysis (the mathematics is in mechlti.modal) -----------------------------
+
+    def modes(self, *, normalization: str = "mass"):
+        """Undamped normal modes, see :func:`mechlti.modal.normal_modes`.
+
+        Parameters
+        ----------
+        normalization : {"mass", "max", "unit"}, optional
+            Scale of the shapes: modal mass 1 (the default), largest component 1, or unit
+            Euclidean norm.
+
+        Returns
+        -------
+        NormalModes
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> free = MultiDofSystem(np.eye(2), np.zeros((2, 2)), [[1.0, -1.0], [-1.0, 1.0]])
+        >>> m = free.modes()
+        >>> m.kinds, m.natural_frequencies.round(12).tolist()
+        (('rigid-body', 'elastic'), [0.0, 1.414213562373])
+        """
+        return modal.normal_modes(self._M, self._K, self._C, normalization=normalization)
+
+    def complex_modes(self):
+        """Complex modes of the state matrix (damping and gyroscopic terms included), see
+        :func:`mechlti.modal.complex_modes`.
+
+        Returns
+        -------
+        ComplexModes
+        """
+        return modal.complex_modes(self.state_matrices()[0])
+
+    def frf(self, frequency, *, kind: str = "receptance", dofs=None, inputs=None,
+            method: str = "auto", modes: int | None = None, residual: bool = False):
+        """FRF matrix (frequencies, outputs, inputs), see :func:`mechlti.modal.frf_matrix`.
+
+        Parameters
+        ----------
+        frequency : array_like
+            Angular frequencies, 1-D, >= 0 [rad/s]
+        kind : {"receptance", "mobility", "accelerance"}, optional
+            Displacement, velocity or acceleration per unit input.
+        dofs : sequence of int, optional
+            Output degrees of freedom; all by default.
+        inputs : sequence of int, optional
+            Input columns; all by default.
+        method : {"auto", "direct", "modal"}, optional
+            Batched solve, modal sum, or the modal sum where it applies.
+        modes : int, optional
+            Modes kept in the modal sum [-]
+        residual : bool, optional
+            Add the truncated modes' residual flexibility.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex, shape (len(frequency), len(dofs), len(inputs)) [m/N, (m/s)/N or (m/s²)/N]
+        """
+        return modal.frf_matrix(self, frequency, kind=kind, dofs=dofs, inputs=inputs,
+                                method=method, modes=modes, residual=residual)
+
+    def modal_ss(self, modes: int | None = None, *, output="displacement", dofs=None,
+                 name: str | None = None):
+        """State-space model in modal coordinates, optionally truncated to the first modes.
+
+        Parameters
+        ----------
+        modes : int, optional
+            Number of modes kept (the lowest), all by default [-]
+        output : str or sequence of str, optional
+            Physical ``"displacement"``, ``"velocity"`` and/or ``"acceleration"`` of the
+            chosen degrees of freedom, named as in :meth:`ss`.
+        dofs : sequence of int or str, optional
+            Output degrees of freedom; all by default.
+        name : str, optional
+            Name of the python-control system.
+
+        Returns
+        -------
+        control.StateSpace
+            States ``q1 .. qm, q1_dot .. qm_dot`` (the mass-normalised modal coordinates
+            and their rates), :math:`\mathbf A = [[\mathbf 0, \mathbf 1], [-\Omega^2,
+            -\mathrm{diag}(2\zeta_j\omega_j)]]`, :math:`\mathbf B = [[\mathbf 0],
+            [\boldsymbol\Phi^T\mathbf E]]`. With every mode kept it has the transfer
+            functions of :meth:`ss`.
+
+        Raises
+        ------
+        ValueError
+            If the damping is not classical or there are gyroscopic terms (the modal
+            coordinates would be coupled), or ``modes`` is not in [1, n].
+        """
+        import control as ct
+
+        nm = self.modes()
+        n = self.n_dof
+        if not nm.classically_damped or np.any(self._G):
+            raise ValueError("a modal realisation needs classical damping and no gyroscopic "
+                             f"terms; nonproportionality is {nm.nonproportionality:.3g} (use "
+                             "ss(), or complex_modes())")
+        m = n if modes is None else modes
+        if isinstance(m, bool) or not isinstance(m, (int, np.integer)) or not 1 <= m <= n:
+            raise ValueError(f"modes must be a whole number in [1, {n}]; got {modes!r}")
+        m = int(m)
+        names = _outputs(output)
+        idx = self._dofs(dofs)
+        phi = nm.shapes[:, :m]
+        lam, c = nm.eigenvalues[:m], nm.modal_dampings[:m]
+        A = np.block([[np.zeros((m, m)), np.eye(m)], [-np.diag(lam), -np.diag(c)]])
+        Bm = phi.T @ self._E
+        B = np.vstack([np.zeros((m, Bm.shape[1])), Bm])
+        rows, drows = [], []
+        for kind in names:
+            if kind == "displacement":
+                rows.append(np.hstack([phi[idx], np.zeros((len(idx), m))]))
+                drows.append(np.zeros((len(idx), Bm.shape[1])))
+            elif kind == "velocity":
+                rows.append(np.hstack([np.zeros((len(idx), m)), phi[idx]]))
+                drows.append(np.zeros((len(idx), Bm.shape[1])))
+            else:
+                rows.append(phi[idx] @ A[m:])
+                drows.append(phi[idx] @ Bm)
+        coords = [self._coordinates[i] for i in idx]
+        q = [f"q{j + 1}" for j in range(m)]
+        return ct.ss(A, B, np.vstack(rows), np.vstack(drows), inputs=list(self._inputs),
+                     outputs=_labels(coords, names), states=_labels(q, ("displacement",
+                                                                         "velocity")),
+                     name=name)
 
     def __repr__(self) -> str:
         return f"MultiDofSystem(n_dof={self.n_dof}, n_inputs={self._E.shape[1]})"
