@@ -1168,7 +1168,7 @@ class MultiDofSystem:
 
     def modal_ss(self, modes: int | None = None, *, output="displacement", dofs=None,
                  name: str | None = None):
-        """State-space model in modal coordinates, optionally truncated to the first modes.
+        r"""State-space model in modal coordinates, optionally truncated to the first modes.
 
         Parameters
         ----------
