@@ -19,6 +19,9 @@ periodic
     Fourier series and the periodic response (Section 2.8).
 coulomb
     Mass and spring with Coulomb friction (Section 2.9).
+modal
+    Normal and complex modes of n-dof systems, damping models, FRF matrices, modal
+    superposition.
 discrete
     Zero-order-hold discretisation from the closed forms, and fast simulation.
 identify
@@ -49,6 +52,7 @@ from . import (
     harmonic,
     identify,
     instruments,
+    modal,
     periodic,
     records,
     sdof,
@@ -66,6 +70,7 @@ __all__ = [
     "damping",
     "elements",
     "discrete",
+    "modal",
     "harmonic",
     "instruments",
     "periodic",

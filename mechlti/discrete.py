@@ -323,7 +323,109 @@ def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH):
     return y, x
 
 
-def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False):
+def _modal_plan(A, B):
+    """Modes of a second-order state-space model, or None where the modal route is unsafe.
+
+    The model must have the structure of :meth:`mechlti.MultiDofSystem.ss`,
+    A = [[0, 1], [-K~, -C~]] and B = [[0], [B~]], with K~ = M^-1 K diagonalisable with
+    positive eigenvalues, C~ diagonal in the same eigenvectors (classical damping), and no
+    mode within 1e-6 of critical damping (where the 2 x 2 blocks become defective).
+    """
+    from scipy import linalg
+
+    N2 = A.shape[0]
+    if N2 < 2 or N2 % 2:
+        return None
+    n = N2 // 2
+    if np.any(A[:n, :n]) or not np.array_equal(A[:n, n:], np.eye(n)) or np.any(B[:n]):
+        return None
+    Kt, Ct = -A[n:, :n], -A[n:, n:]
+    lam, Psi = linalg.eig(Kt)
+    if np.any(np.abs(lam.imag) > 1e-10 * np.abs(lam)) or np.any(np.abs(Psi.imag) > 1e-10):
+        return None
+    lam, Psi = lam.real, Psi.real
+    if np.any(lam <= 0):
+        return None  # rigid-body or unstable modes: the dense recursion
+    try:
+        Pinv = np.linalg.solve(Psi, np.eye(n))
+    except np.linalg.LinAlgError:
+        return None
+    scale = max(float(np.max(np.abs(Kt))), np.finfo(float).tiny)
+    if np.max(np.abs((Psi * lam) @ Pinv - Kt)) > 1e-11 * scale:
+        return None
+    Cm = Pinv @ Ct @ Psi
+    c = np.diag(Cm).copy()
+    off = np.abs(Cm - np.diag(c))
+    cscale = max(float(np.max(np.abs(Ct))), np.finfo(float).tiny)
+    if np.max(off) > 1e-10 * cscale:
+        return None
+    w = np.sqrt(lam)
+    zeta = c / (2.0 * w)
+    if np.any(zeta < 0) or np.any(np.abs(zeta - 1.0) <= 1e-6):
+        return None
+    return w, zeta, Psi, Pinv
+
+
+def _modal_simulation(plan, B, C, D, T, u, x0, return_states):
+    """The ZOH recursion mode by mode: one first-order complex (or two real) filters per
+    mode, run by scipy.signal.lfilter in C.
+
+    A mode's 2 x 2 block has eigenvalues l1, l2 and eigenvectors [1, l]; in the coordinates
+    w = V^-1 [eta, eta'] it is diagonal, w_(k+1) = e^(l T) w_k + g p_k with g = V^-1 Gamma and
+    Gamma the 2 x 2 block's ZOH input vector (its unit step and impulse responses at T).
+    """
+    from scipy import signal
+
+    w, zeta, Psi, Pinv = plan
+    n = w.size
+    N = u.shape[1]
+    p = (Pinv @ B[n:]) @ u  # modal forces, (modes, N)
+    eta0 = Pinv @ x0[:n]
+    etad0 = Pinv @ x0[n:]
+    eta = np.empty((n, N))
+    etad = np.empty((n, N))
+    for j in range(n):
+        wj, zj = float(w[j]), float(zeta[j])
+        if zj < 1.0:
+            l1 = complex(-zj * wj, wj * math.sqrt((1.0 - zj) * (1.0 + zj)))
+            l2 = l1.conjugate()
+        else:
+            fast = (zj + math.sqrt(zj - 1.0) * math.sqrt(zj + 1.0)) * wj
+            l1, l2 = complex(-wj * wj / fast), complex(-fast)
+        g_step = float(sdof.step_response(wj, zj, T))
+        g_imp = float(sdof.impulse_response(wj, zj, T))
+        den = l2 - l1
+        traj = []
+        for lk, sign in ((l1, 1.0), (l2, -1.0)):
+            other = l2 if sign > 0 else l1
+            g = sign * (other * g_step - g_imp) / den
+            start = sign * (other * eta0[j] - etad0[j]) / den
+            mu = complex(np.exp(lk * T))
+            out = signal.lfilter([1.0], [1.0, -mu], g * p[j],
+                                 zi=np.array([mu * start]))[0]
+            traj.append(np.concatenate([[start], out[:-1]]))
+            if zj < 1.0:
+                break  # the second is the conjugate of the first
+        if zj < 1.0:
+            eta[j] = 2.0 * traj[0].real
+            etad[j] = 2.0 * (l1 * traj[0]).real
+        else:
+            eta[j] = (traj[0] + traj[1]).real
+            etad[j] = (l1 * traj[0] + l2 * traj[1]).real
+    Cq, Cv = C[:, :n] @ Psi, C[:, n:] @ Psi
+    y = Cq @ eta + D @ u
+    if np.any(Cv):
+        y += Cv @ etad
+    x = np.vstack([Psi @ eta, Psi @ etad]) if return_states else None
+    return y, x
+
+
+#: Smallest number of degrees of freedom for which ``method="auto"`` takes the modal route.
+MODAL_MIN_DOF = 8
+
+
+def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False,
+             method: str = "auto"):
     r"""Discrete-time response to a sampled input held constant over each interval (ZOH).
 
     Parameters
@@ -340,6 +442,12 @@ def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False):
     return_states : bool, optional
         Also return the states (n x N numbers; off by default because a large system over a
         long horizon makes many).
+    method : {"auto", "dense", "modal"}, optional
+        ``"dense"``: the lifted recursion below, for any system; ``"modal"``: mode by mode,
+        for the second-order models of :meth:`mechlti.MultiDofSystem.ss` with classical
+        damping, positive natural frequencies and no mode within 1e-6 of critical damping
+        (O(n) work per step instead of O(n²)); ``"auto"``: modal where it applies and the
+        system has at least :data:`MODAL_MIN_DOF` degrees of freedom, dense otherwise.
 
     Returns
     -------
@@ -358,7 +466,12 @@ def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False):
     sequential recursion over the block starts only. It is the dense recursion regrouped
     (agreement to rounding, about 1e-13 relative), for any :math:`\boldsymbol\Phi`: no
     eigen-decomposition, so nothing to fall back from when :math:`\boldsymbol\Phi` is
-    defective. See ``docs/discretization.md`` for why this beat a modal decomposition.
+    defective. See ``docs/discretization.md`` for why this beat a modal decomposition of a
+    general :math:`\boldsymbol\Phi`. For a classically damped n-dof structure the modes are
+    real and decoupled, and the modal route runs each mode's exact 2 x 2 ZOH recursion as a
+    complex first-order filter (the angle of the discrete pole computed from
+    :math:`e^{\lambda T}` directly, so it does not drift); it agrees with the dense
+    recursion to about 1e-13 relative.
 
     Examples
     --------
@@ -375,8 +488,7 @@ def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False):
 
     T = _sampling_time(sampling_time)
     sys = _continuous(system)
-    phi, gamma = zoh(system, T)
-    n, m = gamma.shape
+    n, m = sys.nstates, sys.ninputs
     ua = _v.real(u, "u")
     if ua.ndim == 1 and m == 1:
         ua = ua[np.newaxis, :]
@@ -393,7 +505,21 @@ def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False):
         if x0a.size != n:
             raise ValueError(f"x0 must hold {n} states; got {x0a.size}")
     C, D = np.asarray(sys.C, float), np.asarray(sys.D, float)
-    y, x = _lifted(phi, gamma, C, D, ua, x0a, return_states)
+    if method not in ("auto", "dense", "modal"):
+        raise ValueError(f"method must be 'auto', 'dense' or 'modal'; got {method!r}")
+    plan = None
+    if method == "modal" or (method == "auto" and n >= 2 * MODAL_MIN_DOF):
+        plan = _modal_plan(np.asarray(sys.A, float), np.asarray(sys.B, float))
+        if plan is None and method == "modal":
+            raise ValueError("method='modal' needs a second-order model (MultiDofSystem.ss) with "
+                             "classical damping, positive natural frequencies and no mode "
+                             "within 1e-6 of critical damping; use method='dense'")
+    if plan is not None:
+        y, x = _modal_simulation(plan, np.asarray(sys.B, float), C, D, T, ua, x0a,
+                                 return_states)
+    else:
+        phi, gamma = zoh(system, T)
+        y, x = _lifted(phi, gamma, C, D, ua, x0a, return_states)
     if not return_states:  # an empty state record: python-control's object needs an array
         x = np.empty((0, N))
     labels = {"state_labels": sys.state_labels if return_states else []}

@@ -260,3 +260,58 @@ def test_multidof_matches_dense_and_control():
 def test_bad_input(call, exc, match):
     with pytest.raises(exc, match=match):
         call(SecondOrderSystem(1.0, 0.2, 1.0))
+
+
+# ---------------------------------------------------------------------------------------
+# the modal route of simulate
+# ---------------------------------------------------------------------------------------
+
+
+def _classical_chain(n, alpha, beta, masses=None):
+    from mechlti import modal
+
+    K = 1e4 * (2 * np.eye(n) - np.eye(n, k=1) - np.eye(n, k=-1))
+    M = np.diag(np.linspace(1.0, 2.0, n) if masses is None else masses)
+    C = modal.rayleigh_damping(M, K, alpha, beta)
+    return MultiDofSystem(M, C, K, np.eye(n)[:, [0, n - 1]])
+
+
+@pytest.mark.parametrize("alpha, beta, label", [
+    (0.5, 2e-4, "light"), (0.0, 0.0, "undamped"), (100.0, 0.0, "lower modes overdamped"),
+    (0.0, 0.05, "upper modes overdamped")])
+def test_simulate_modal_route_equals_the_dense_recursion(alpha, beta, label):
+    n = 20
+    s = _classical_chain(n, alpha, beta)
+    zeta = s.modes().damping_ratios
+    if "overdamped" in label:
+        assert np.any(zeta > 1) and np.any(zeta < 1)
+    rng = np.random.default_rng(7)
+    u = rng.standard_normal((2, 5000))
+    x0 = rng.standard_normal(2 * n) * 1e-3
+    sys = s.ss(["displacement", "velocity", "acceleration"], dofs=[0, 7, n - 1])
+    dense = discrete.simulate(sys, 1e-3, u, x0, method="dense", return_states=True)
+    fast = discrete.simulate(sys, 1e-3, u, x0, method="modal", return_states=True)
+    auto = discrete.simulate(sys, 1e-3, u, x0)
+    for a, b in ((dense.outputs, fast.outputs), (dense.states, fast.states)):
+        scale = np.abs(a).max(axis=1, keepdims=True)
+        assert np.max(np.abs(a - b) / scale) < 1e-9
+    np.testing.assert_array_equal(auto.outputs, fast.outputs)  # auto chose the modal route
+
+
+def test_simulate_modal_route_is_refused_where_it_is_not_exact():
+    n = 10
+    s0 = _classical_chain(n, 0.5, 2e-4)
+    C = np.array(s0.damping)
+    C[0, 0] += 5.0  # a local damper: no longer classical
+    local = MultiDofSystem(s0.mass, C, s0.stiffness, s0.input_matrix)
+    with pytest.raises(ValueError, match=r"method='modal' needs a second-order model"):
+        discrete.simulate(local, 1e-3, np.zeros((2, 10)), method="modal")
+    free = MultiDofSystem(np.eye(2), np.zeros((2, 2)), [[1.0, -1.0], [-1.0, 1.0]])
+    with pytest.raises(ValueError, match=r"method='modal' needs"):
+        discrete.simulate(free, 1e-3, np.zeros((2, 10)), method="modal")
+    # auto falls back to the dense recursion, which handles both
+    r = discrete.simulate(local, 1e-3, np.ones((2, 50)))
+    d = discrete.simulate(local, 1e-3, np.ones((2, 50)), method="dense")
+    np.testing.assert_array_equal(r.outputs, d.outputs)
+    with pytest.raises(ValueError, match=r"method must be 'auto', 'dense' or 'modal'; got 'fast'"):
+        discrete.simulate(local, 1e-3, np.ones((2, 5)), method="fast")

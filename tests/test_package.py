@@ -74,7 +74,8 @@ NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system"
            "convention", "endpoint", "harmonics", "order", "samples_per_period", "fit", "band",
            "cycles", "hz", "columns", "what", "time", "signal", "record", "real", "imag",
            "magnitude", "frf", "elements", "equilibrium", "parameters", "inputs", "search",
-           "samples", "method"}
+           "samples", "method", "normalization", "residual", "modes", "input_index",
+           "coordinates"}
 
 
 def _params(func):
