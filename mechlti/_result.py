@@ -9,7 +9,8 @@ declares the unit of each field once, in ``_units``; the base gives it
 * ``__str__``: an aligned two-column table, one row per scalar field, with units; a
   nested result contributes its rows prefixed by the field's label, or one row when it
   defines ``_inline``; an array field shows its shape, except the 1-D fields named in
-  ``_columns``, which are printed as the columns of a table (a modal table, say).
+  ``_columns``, which are printed as the columns of a table (a modal table, say), and
+  those named in ``_hidden``, which only ``to_dict()`` shows.
 
 The model is python-control's single ``TimeResponseData``: one type, one way to print,
 one way to export. The command line prints ``str(result)`` and, with ``--json``,
@@ -98,6 +99,8 @@ class Result:
     _labels: ClassVar[dict[str, str]] = {}
     # 1-D fields of one length printed as the columns of a table after the scalar rows
     _columns: ClassVar[tuple[str, ...]] = ()
+    # fields left out of the printed table (still in to_dict): matrices, say
+    _hidden: ClassVar[tuple[str, ...]] = ()
 
     def __eq__(self, other) -> bool:
         if type(other) is not type(self):
@@ -130,7 +133,7 @@ class Result:
     def _rows(self) -> list[tuple[str, str]]:
         rows = []
         for f in fields(self):
-            if f.name in self._columns:
+            if f.name in self._columns or f.name in self._hidden:
                 continue
             value = getattr(self, f.name)
             label = self._label(f.name)

@@ -127,6 +127,21 @@ def _build_parser() -> argparse.ArgumentParser:
     for p in (dec, fr):
         p.add_argument("--plot", metavar="FILE.png", help="write the data with the fit over it")
         p.add_argument("--json", action="store_true", help="print the results as JSON")
+
+    mo = sub.add_parser("modes", help="natural frequencies and mode shapes of an n-dof system",
+                        description="Normal modes of M q'' + C q' + K q = 0: natural "
+                        "frequencies [rad/s], kinds (elastic, rigid-body, unstable), damping "
+                        "ratios and modal masses. The matrices come from a .npz file (arrays "
+                        "named M and K, and optionally C; or mass, stiffness, damping) or from "
+                        "CSV files of numbers separated by commas, one matrix row per line.")
+    mo.add_argument("file", metavar="FILE.npz", nargs="?", help="the matrices in one .npz file")
+    mo.add_argument("--mass", metavar="M.csv", help="mass matrix [kg] as CSV")
+    mo.add_argument("--stiffness", metavar="K.csv", help="stiffness matrix [N/m] as CSV")
+    mo.add_argument("--damping", metavar="C.csv", help="damping matrix [N s/m] as CSV")
+    mo.add_argument("--normalization", default="mass", choices=["mass", "max", "unit"],
+                    help="scale of the shapes (default: %(default)s)")
+    mo.add_argument("--plot", metavar="FILE.png", help="write the mode shapes to this PNG file")
+    mo.add_argument("--json", action="store_true", help="print the modes as JSON")
     return parser
 
 
@@ -238,6 +253,59 @@ def _identify(args) -> int:
     return 0
 
 
+def _read_matrices(args):
+    """M, C, K from the modes command's files."""
+    if args.file is not None:
+        if any(x is not None for x in (args.mass, args.stiffness, args.damping)):
+            raise _UsageError("give either FILE.npz or --mass/--stiffness/--damping, not both")
+        if not args.file.lower().endswith(".npz"):
+            raise ValueError(f"FILE must be a .npz file; got {args.file!r}")
+        with np.load(args.file, allow_pickle=False) as data:
+            def get(*names, required=True):
+                for nm in names:
+                    if nm in data:
+                        return np.array(data[nm], dtype=float)
+                if required:
+                    raise ValueError(f"{args.file}: no array named {' or '.join(names)}; it "
+                                     f"holds {sorted(data.files)}")
+                return None
+
+            M, K, C = get("M", "mass"), get("K", "stiffness"), get("C", "damping",
+                                                                  required=False)
+    else:
+        if args.mass is None or args.stiffness is None:
+            raise _UsageError("give FILE.npz, or both --mass and --stiffness")
+
+        def load(path, what):
+            try:
+                return np.loadtxt(path, delimiter=",", ndmin=2)
+            except ValueError as exc:
+                raise ValueError(f"{what} file {path!r} is not a CSV matrix of numbers: "
+                                 f"{exc}") from None
+
+        M, K = load(args.mass, "--mass"), load(args.stiffness, "--stiffness")
+        C = None if args.damping is None else load(args.damping, "--damping")
+    return M, (np.zeros_like(M) if C is None else C), K
+
+
+def _modes(args) -> int:
+    from .systems import MultiDofSystem
+
+    if args.plot is not None:
+        _check_png_target(args.plot)
+    M, C, K = _read_matrices(args)
+    modes = MultiDofSystem(M, C, K).modes(normalization=args.normalization)
+    if args.plot is not None:
+        from .plotting import plot_mode_shapes, save_figure
+
+        save_figure(plot_mode_shapes(modes)[0].figure, args.plot)
+    if args.json:
+        print(json.dumps(_json_safe(modes.to_dict()), indent=2))
+        return 0
+    _print_result(modes, args.plot)
+    return 0
+
+
 def _json_safe(obj):
     if isinstance(obj, dict):
         return {k: _json_safe(v) for k, v in obj.items()}
@@ -273,6 +341,8 @@ def main(argv=None) -> int:
             return _design(args)
         if args.command == "identify":
             return _identify(args)
+        if args.command == "modes":
+            return _modes(args)
         return _sdof(args)
     except _UsageError as exc:
         print(f"mechlti: error: {exc} (see 'mechlti --help')", file=sys.stderr)

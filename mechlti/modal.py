@@ -118,6 +118,7 @@ class NormalModes(Result):
 
     _units = {"natural_frequencies": "rad/s", "modal_masses": "kg"}
     _columns = ("natural_frequencies", "kinds", "damping_ratios", "modal_masses")
+    _hidden = ("eigenvalues", "shapes", "modal_stiffnesses", "modal_dampings", "mass")
 
     @property
     def n_modes(self) -> int:
@@ -305,6 +306,7 @@ class ComplexModes(Result):
     _units = {"eigenvalues": "rad/s", "natural_frequencies": "rad/s",
               "damped_frequencies": "rad/s"}
     _columns = ("eigenvalues", "natural_frequencies", "damping_ratios", "damped_frequencies")
+    _hidden = ("right", "left")
 
     @property
     def shapes(self) -> np.ndarray:

@@ -22,6 +22,8 @@ __all__ = [
     "plot_design",
     "plot_decay_fit",
     "plot_frf_fit",
+    "plot_mode_shapes",
+    "plot_frf_matrix",
 ]
 
 
@@ -381,3 +383,99 @@ def plot_frf_fit(frequency, frf, fit, *, axes=None):
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
     return {"data": data, "fit": fitted}
+
+
+def plot_mode_shapes(modes, *, count: int | None = None, coordinates=None, ax=None):
+    """Mode shapes of a chain-like system: each shape's components against their index.
+
+    Parameters
+    ----------
+    modes : NormalModes
+        Result of :meth:`mechlti.MultiDofSystem.modes`.
+    count : int, optional
+        Number of modes drawn, the lowest; all (at most 6) by default [-]
+    coordinates : sequence of str, optional
+        Tick labels of the degrees of freedom; their indices by default.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure by default.
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        One line per mode, labelled with its natural frequency.
+    """
+    n = modes.n_modes
+    k = min(n, 6) if count is None else count
+    if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 1 <= k <= n:
+        raise ValueError(f"count must be a whole number in [1, {n}]; got {count!r}")
+    if ax is None:
+        (ax,) = new_axes(1)
+    x = np.arange(1, modes.shapes.shape[0] + 1)
+    lines = []
+    for j in range(int(k)):
+        w = modes.natural_frequencies[j]
+        label = (f"mode {j + 1}: {modes.kinds[j]}" if modes.kinds[j] != "elastic"
+                 else f"mode {j + 1}: {w:.4g} rad/s ({w / (2 * np.pi):.4g} Hz)")
+        (line,) = ax.plot(x, modes.shapes[:, j], "o-", ms=3, label=label)
+        lines.append(line)
+    ax.axhline(0.0, color="k", lw=0.6)
+    if coordinates is not None:
+        ax.set_xticks(x, list(coordinates))
+    ax.set_xlabel("degree of freedom")
+    ax.set_ylabel(f"shape ({modes.normalization}-normalised) [-]")
+    ax.set_title("Mode shapes")
+    ax.legend(fontsize="small")
+    ax.grid(True, alpha=0.3)
+    return lines
+
+
+def plot_frf_matrix(frequency, frf, entries=None, *, kind: str = "receptance", axes=None):
+    """Magnitude and phase of chosen entries of an FRF matrix.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Angular frequencies, 1-D [rad/s]
+    frf : array_like
+        FRF matrix, (frequencies, outputs, inputs), complex, as from
+        :meth:`mechlti.MultiDofSystem.frf` [m/N, (m/s)/N or (m/s²)/N]
+    entries : sequence of (int, int), optional
+        (output, input) index pairs to draw; the diagonal (at most 4) by default.
+    kind : str, optional
+        What the FRF is, for the axis label.
+    axes : sequence of two matplotlib.axes.Axes, optional
+        Magnitude and phase axes; new ones by default.
+
+    Returns
+    -------
+    dict
+        ``{"magnitude": [Line2D, ...], "phase": [Line2D, ...]}``, one line per entry.
+    """
+    w = np.asarray(frequency, dtype=float)
+    H = np.asarray(frf)
+    if H.ndim != 3 or H.shape[0] != w.size:
+        raise ValueError(f"frf must have shape (len(frequency), outputs, inputs) = "
+                         f"({w.size}, ., .); got {H.shape}")
+    if entries is None:
+        entries = [(i, i) for i in range(min(H.shape[1], H.shape[2], 4))]
+    for o, i in entries:
+        if not (0 <= o < H.shape[1] and 0 <= i < H.shape[2]):
+            raise ValueError(f"entries must index outputs in [0, {H.shape[1]}) and inputs in "
+                             f"[0, {H.shape[2]}); got {(o, i)!r}")
+    if axes is None:
+        axes = new_axes(2, figsize=(6.4, 6.4))
+    ax_m, ax_p = axes
+    mags, phases = [], []
+    for o, i in entries:
+        h = H[:, o, i]
+        mags.append(ax_m.plot(w, np.abs(h), label=f"H[{o + 1},{i + 1}]")[0])
+        phases.append(ax_p.plot(w, np.degrees(np.angle(h)))[0])
+    ax_m.set_yscale("log")
+    ax_m.set_ylabel(f"|{kind}| [SI]")
+    ax_m.set_title(f"FRF matrix ({kind})")
+    ax_m.legend(fontsize="small")
+    ax_p.set_ylabel("phase [deg]")
+    ax_p.set_xlabel("ω [rad/s]")
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+    return {"magnitude": mags, "phase": phases}

@@ -168,3 +168,56 @@ def test_design_bad_arguments(args, message, tmp_path):
     assert r.returncode != 0 and r.stdout == ""
     assert r.stderr.count("\n") == 1 and r.stderr.startswith(message)
     assert os.listdir(tmp_path) == []
+
+
+def _chain_files(folder):
+    import numpy as np
+
+    K = 100.0 * (2 * np.eye(4) - np.eye(4, k=1) - np.eye(4, k=-1))
+    np.savez(folder / "chain.npz", M=np.eye(4), K=K, C=0.02 * K)
+    np.savetxt(folder / "M.csv", np.eye(4), delimiter=",")
+    np.savetxt(folder / "K.csv", K, delimiter=",")
+    return K
+
+
+def test_modes_from_npz_and_csv(tmp_path):
+    import numpy as np
+
+    _chain_files(tmp_path)
+    r = run("modes", str(tmp_path / "chain.npz"))
+    assert r.returncode == 0, r.stderr
+    rows = [line.split() for line in r.stdout.splitlines() if line[:1].isdigit()]
+    freqs = [float(row[1]) for row in rows]
+    exact = 20 * np.sin(np.arange(1, 5) * np.pi / 10)  # 2 sqrt(k/m) sin(j pi / (2 (n + 1)))
+    np.testing.assert_allclose(freqs, exact, rtol=5e-6)  # six printed digits
+    assert "classically damped  True" in r.stdout
+    target = tmp_path / "shapes.png"
+    r = run("modes", "--mass", str(tmp_path / "M.csv"), "--stiffness", str(tmp_path / "K.csv"),
+            "--json", "--plot", str(target))
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    np.testing.assert_allclose(data["natural_frequencies"], exact, rtol=1e-13)
+    assert data["kinds"] == ["elastic"] * 4 and target.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("args, message", [
+    (["modes"], "mechlti: error: give FILE.npz, or both --mass and --stiffness"),
+    (["modes", "M.csv"], "mechlti: error: FILE must be a .npz file; got 'M.csv'"),
+    (["modes", "chain.npz", "--mass", "M.csv"],
+     "mechlti: error: give either FILE.npz or --mass/--stiffness/--damping, not both"),
+    (["modes", "--mass", "M.csv", "--stiffness", "bad.csv"],
+     "mechlti: error: --stiffness file 'bad.csv' is not a CSV matrix of numbers"),
+    (["modes", "--mass", "K.csv", "--stiffness", "M.csv", "--damping", "M3.csv"],
+     "mechlti: error: damping must be 4 x 4, the size of mass; got shape (3, 3)"),
+])
+def test_modes_bad_input(args, message, tmp_path):
+    import numpy as np
+
+    _chain_files(tmp_path)
+    (tmp_path / "bad.csv").write_text("1,2\nthree,4\n")
+    np.savetxt(tmp_path / "M3.csv", np.eye(3), delimiter=",")
+    before = sorted(os.listdir(tmp_path))
+    r = run(*args, cwd=tmp_path)
+    assert r.returncode != 0 and r.stdout == ""
+    assert r.stderr.count("\n") == 1 and r.stderr.startswith(message), r.stderr
+    assert sorted(os.listdir(tmp_path)) == before

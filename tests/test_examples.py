@@ -44,6 +44,10 @@ EXPECTED = {
                                     (5.1228, 1.4679, 3.490), 5e-4),
     "plot_landing_gear.py": (r"zeta = ([\d.]+), omega_n = ([\d.]+) rad/s.*\n.*\n"
                              r"peak ground force (\d+) kN", (0.4304, 6.9609, 6636), 0.5),
+    # the fixed-free chain's analytic first frequency, the total mass, modal = direct
+    "plot_shear_building_modes.py": (r"first natural frequency ([\d.]+) Hz \(analytic ([\d.]+) "
+                                     r"Hz\)(?:.|\n)*% of ([\d.]+) kg(?:.|\n)*direct solve: "
+                                     r"([\d.e+-]+)", (2.0259, 2.0259, 10000.0, 0.0), 5e-5),
     "plot_test_pad.py": (r"zeta = ([\d.]+), omega_n = ([\d.]+) rad/s\n"
                          r"largest excursion ([\d.]+) m", (0.04711, 3.1451, 0.02595), 5e-5),
     # the peak checked against solve_ivp of the two pieces at rtol 1e-12: 0.035361305 m

@@ -62,3 +62,28 @@ def test_save_figure_is_atomic(tmp_path):
     with pytest.raises(FileNotFoundError):
         plotting.save_figure(lines[0].figure, tmp_path / "missing" / "f.png")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f.png"]
+
+
+def test_mode_shapes_and_frf_matrix_draw_the_numbers():
+    from mechlti import MultiDofSystem, modal
+
+    K = 100.0 * (2 * np.eye(5) - np.eye(5, k=1) - np.eye(5, k=-1))
+    s = MultiDofSystem(np.eye(5), modal.modal_damping(np.eye(5), K, 0.02), K)
+    modes = s.modes()
+    lines = plotting.plot_mode_shapes(modes, count=3, coordinates=list("abcde"))
+    assert len(lines) == 3
+    np.testing.assert_array_equal(lines[1].get_ydata(), modes.shapes[:, 1])
+    assert "rad/s" in lines[0].get_label()
+    w = np.linspace(1.0, 25.0, 50)
+    H = s.frf(w)
+    drawn = plotting.plot_frf_matrix(w, H, [(0, 0), (4, 0)])
+    np.testing.assert_array_equal(drawn["magnitude"][1].get_ydata(), np.abs(H[:, 4, 0]))
+    axes = plotting.new_axes(2)
+    again = plotting.plot_frf_matrix(w, H, axes=axes)
+    assert again["phase"][0].axes is axes[1] and len(again["magnitude"]) == 4
+    with pytest.raises(ValueError, match=r"count must be a whole number in \[1, 5\]; got 9"):
+        plotting.plot_mode_shapes(modes, count=9)
+    with pytest.raises(ValueError, match=r"entries must index outputs in \[0, 5\)"):
+        plotting.plot_frf_matrix(w, H, [(5, 0)])
+    with pytest.raises(ValueError, match=r"frf must have shape"):
+        plotting.plot_frf_matrix(w, H[:, 0])
