@@ -1,6 +1,7 @@
 """The benchmark cases still run and agree with their baselines (timings are not tested)."""
 
 import importlib.util
+import json
 import os
 import sys
 
@@ -22,21 +23,28 @@ BENCH = _bench()
 
 @pytest.mark.parametrize("name", sorted(BENCH.CASES))
 def test_case_runs_and_agrees(name):
-    result = BENCH.CASES[name]("smoke")
-    assert result.max_difference < 1e-9
-    assert result.mechlti_seconds > 0 and result.baseline_seconds > 0
+    results = BENCH.CASES[name]("smoke")
+    assert results and all(r.name.startswith(name + "_") for r in results)
+    for r in results:
+        assert r.max_difference < 1e-9, (r.name, r.max_difference)
+        assert r.mechlti.median > 0 and r.baseline.median > 0
+        assert r.mechlti.rounds >= 1 and r.mechlti.q1 <= r.mechlti.median <= r.mechlti.q3
     if name == "transition_matrix":
-        assert result.extra["error_closed_form"] <= result.extra["error_expm"]
+        assert results[0].extra["error_closed_form"] <= results[0].extra["error_expm"]
 
 
-def test_json_output(tmp_path):
+def test_interleaved_rounds_and_quartiles():
+    calls = []
+    t = BENCH.interleaved({"a": lambda: calls.append("a"), "b": lambda: calls.append("b")}, 4)
+    assert calls == ["a", "b"] + ["a", "b", "b", "a", "a", "b", "b", "a"]  # warm-up, rotation
+    assert t["a"].rounds == 4 and t["a"].iqr >= 0
+
+
+def test_json_output_carries_the_environment(tmp_path):
     out = tmp_path / "b.json"
-    BENCH.CASES["smoke_only"] = lambda mode: BENCH.CASES["transition_matrix"]("smoke")
-    try:
-        assert BENCH.main(["--case", "smoke_only", "--json", str(out)]) == 0
-    finally:
-        del BENCH.CASES["smoke_only"]
-    import json
-
+    assert BENCH.main(["--mode", "smoke", "--case", "transition_matrix", "--json", str(out)]) == 0
     data = json.loads(out.read_text())
-    assert data["cases"][0]["name"] == "transition_matrix" and "ratio" in data["cases"][0]
+    case = data["cases"][0]
+    assert case["name"] == "transition_matrix_expm" and "ratio" in case
+    assert case["mechlti"]["iqr"] >= 0 and data["environment"]["blas_threads"] == 1
+    assert {"numpy", "scipy", "control", "cpu"} <= set(data["environment"])
