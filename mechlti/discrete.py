@@ -21,7 +21,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import linalg, signal
+from scipy import linalg
 
 from . import _validation as _v
 from . import first_order, sdof
@@ -203,6 +203,8 @@ def compare_c2d(system, sampling_time) -> C2DComparison:
     phi, gamma = zoh(system, T)
     sys = _continuous(system)
     d = ct.sample_system(sys, T, method="zoh")
+    from scipy import signal  # heavy (about 0.5 s): only this comparison needs it
+
     ad, bd, *_ = signal.cont2discrete((sys.A, sys.B, sys.C, sys.D), T, method="zoh")
 
     def diff(a, b):

@@ -14,7 +14,6 @@ from dataclasses import dataclass
 from typing import Literal, NamedTuple, get_args
 
 import numpy as np
-from scipy import optimize
 
 from . import _validation as _v
 from ._result import Result
@@ -458,6 +457,8 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     >>> round(fit.natural_frequency, 8), round(fit.damping_ratio, 8), fit.regime
     (3.0, 1.7, 'overdamped')
     """
+    from scipy import optimize
+
     from . import sdof
 
     t, x = _record(t, x)
@@ -731,6 +732,8 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
     >>> round(fit.natural_frequency, 8), round(fit.damping_ratio, 8), round(fit.modal_constant.real, 8)
     (10.0, 0.6, 0.5)
     """
+    from scipy import optimize
+
     power = _kind(kind)
     w, H = _frf_data(frequency, frf, hz, complex_required=True)
     if band is not None:

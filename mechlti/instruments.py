@@ -27,7 +27,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize
 
 from . import _validation as _v
 from . import harmonic
@@ -481,6 +480,8 @@ def _best_low_pass_zeta(eps: float, phase: float | None) -> float:
     falls. The phase band shrinks as zeta grows, so with a phase limit the optimum is
     where the rising amplitude branch meets the phase limit, if that comes first.
     """
+    from scipy import optimize
+
     p = 1.0 / (1.0 + eps)  # = 2 zeta sqrt(1 - zeta^2)
     z_amp = math.sqrt(0.5 * (1.0 - math.sqrt((1.0 - p) * (1.0 + p))))
     if phase is None or _phase_ratio(z_amp, phase) >= _amplitude_ratio(z_amp, eps):

@@ -18,7 +18,6 @@ The functions take the matrices, or a :class:`mechlti.MultiDofSystem`, whose met
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -670,16 +669,20 @@ def _unit(nm: NormalModes, t, kind: str):
     for j, (w, z, c, k) in enumerate(zip(nm.natural_frequencies, nm.damping_ratios,
                                          nm.modal_dampings, nm.kinds, strict=True)):
         if k == "elastic":
-            f = {"free_x": lambda: sdof.free_response(w, z, t, 1.0, 0.0),
-                 "free_v": lambda: sdof.free_response(w, z, t, 0.0, 1.0),
-                 "impulse": lambda: sdof.impulse_response(w, z, t),
-                 "step": lambda: sdof.step_response(w, z, t)}[kind]
-        else:  # rigid body: eta'' + c eta' = f; eta' is first order with rate c
-            f = {"free_x": lambda: np.where(t >= 0, 1.0, 0.0),
-                 "free_v": lambda: first_order.step_response(c, t),
-                 "impulse": lambda: first_order.step_response(c, t),
-                 "step": lambda: first_order.ramp_response(c, t)}[kind]
-        out[j] = f()
+            if kind == "free_x":
+                out[j] = sdof.free_response(w, z, t, 1.0, 0.0)
+            elif kind == "free_v":
+                out[j] = sdof.free_response(w, z, t, 0.0, 1.0)
+            elif kind == "impulse":
+                out[j] = sdof.impulse_response(w, z, t)
+            else:
+                out[j] = sdof.step_response(w, z, t)
+        elif kind == "free_x":  # rigid body: eta'' + c eta' = f, eta' first order, rate c
+            out[j] = np.where(t >= 0, 1.0, 0.0)
+        elif kind in ("free_v", "impulse"):
+            out[j] = first_order.step_response(c, t)
+        else:
+            out[j] = first_order.ramp_response(c, t)
     return out
 
 

@@ -13,7 +13,6 @@ from dataclasses import dataclass
 from typing import Literal, get_args
 
 import numpy as np
-from scipy import integrate
 
 from . import _validation as _v
 from . import first_order, harmonic
@@ -170,6 +169,8 @@ def fourier_coefficients(f, period, harmonics, *, convention: Convention = "dft"
     >>> round(c.a0, 8), c.a.round(8).tolist()
     (186.60254038, [100.0, 26.79491924])
     """
+    from scipy import integrate
+
     T = _v.scalar(period, "period", _v.positive)
     if isinstance(harmonics, bool) or not isinstance(harmonics, (int, np.integer)) or harmonics < 1:
         raise ValueError(f"harmonics must be a whole number >= 1; got {harmonics!r}")
@@ -294,6 +295,8 @@ def rms(f, period=None):
     >>> round(rms(lambda th: np.sqrt(1 - 0.25 * np.sin(th) ** 2), 2 * np.pi), 7)
     0.9354143
     """
+    from scipy import integrate
+
     if isinstance(f, FourierCoefficients):
         return float(np.sqrt(f.a0**2 + 0.5 * np.sum(f.a**2 + f.b**2)))  # Eq. 2.199a
     if callable(f):

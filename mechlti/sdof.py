@@ -40,7 +40,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import integrate, optimize, special
+from scipy import special
 
 from . import _validation as _v
 from ._result import Result
@@ -708,6 +708,7 @@ def _second_order_steps(wn, zeta, h):
 
 def _quad_convolution(kernel, f, t, name="f"):
     """x(t) = int_0^t f(t - s) kernel(s) ds for each t (adaptive quadrature)."""
+    from scipy import integrate
 
     def value(s):
         fs = float(f(s))
@@ -918,6 +919,8 @@ def step_metrics(natural_frequency, damping_ratio, *, settling_band: float = 0.0
     >>> round(m.overshoot, 4), round(m.peak_time, 6)
     (72.9248, 0.502519)
     """
+    from scipy import optimize
+
     wn = _v.scalar(natural_frequency, "natural_frequency", _v.positive)
     zeta = _v.scalar(damping_ratio, "damping_ratio", _v.nonnegative)
     band = _v.scalar(settling_band, "settling_band", _v.positive)

@@ -24,7 +24,8 @@ def test_import_is_light_quiet_and_pure():
     code = (
         "import sys, matplotlib\n"
         "import mechlti\n"
-        "heavy = [m for m in ('sympy', 'control', 'matplotlib.pyplot') if m in sys.modules]\n"
+        "heavy = [m for m in ('sympy', 'control', 'matplotlib.pyplot', 'scipy.signal',\n"
+        "                     'scipy.optimize', 'scipy.integrate') if m in sys.modules]\n"
         "print(heavy)\n"
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
@@ -43,6 +44,18 @@ def test_import_is_light_quiet_and_pure():
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and r.stdout == "" and r.stderr == "", r.stderr
+
+
+def test_import_time_budget():
+    # the cumulative import time python reports for mechlti (interpreter start-up
+    # excluded), median of three fresh processes: within 0.5 s on the project's machine
+    times = []
+    for _ in range(3):
+        r = subprocess.run([sys.executable, "-X", "importtime", "-c", "import mechlti"],
+                           capture_output=True, text=True, timeout=120)
+        line = [x for x in r.stderr.splitlines() if x.rstrip().endswith("| mechlti")][0]
+        times.append(int(line.split("|")[1]) / 1e6)
+    assert sorted(times)[1] < 0.5, times
 
 
 def test_plotting_leaves_global_state_alone():
@@ -75,7 +88,7 @@ NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system"
            "cycles", "hz", "columns", "what", "time", "signal", "record", "real", "imag",
            "magnitude", "frf", "elements", "equilibrium", "parameters", "inputs", "search",
            "samples", "method", "normalization", "residual", "modes", "input_index",
-           "coordinates"}
+           "coordinates", "entries"}
 
 
 def _params(func):
