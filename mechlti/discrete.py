@@ -368,58 +368,104 @@ def _modal_plan(A, B):
     return w, zeta, Psi, Pinv
 
 
-def _modal_simulation(plan, B, C, D, T, u, x0, return_states):
-    """The ZOH recursion mode by mode: one first-order complex (or two real) filters per
-    mode, run by scipy.signal.lfilter in C.
+def _modal_poles(plan, T):
+    """The diagonal complex form of the modal ZOH recursion.
 
-    A mode's 2 x 2 block has eigenvalues l1, l2 and eigenvectors [1, l]; in the coordinates
-    w = V^-1 [eta, eta'] it is diagonal, w_(k+1) = e^(l T) w_k + g p_k with g = V^-1 Gamma and
-    Gamma the 2 x 2 block's ZOH input vector (its unit step and impulse responses at T).
+    Each mode's 2 x 2 block has eigenvalues l1, l2 and eigenvectors [1, l]; in
+    w = V^-1 [eta, eta'] it is diagonal, w_(k+1) = e^(l T) w_k + g p_k with g = V^-1 Gamma,
+    Gamma the block's ZOH input vector (its unit step and impulse responses at T). An
+    underdamped mode keeps one pole of its conjugate pair (its second coordinate is the
+    conjugate of the first), an overdamped one both (real). Returns, per pole r, the mode
+    j(r), l_r, mu_r = e^(l_r T), g_r, the weight e_r with eta_j = Re(sum e_r w_r) and
+    eta'_j = Re(sum e_r l_r w_r), and the map from (eta0, eta'0) to w_r(0).
     """
-    from scipy import signal
+    w, zeta, _, _ = plan
+    g_step = np.asarray(sdof.step_response(w, zeta, T))  # per unit modal force
+    g_imp = np.asarray(sdof.impulse_response(w, zeta, T))
+    under = zeta < 1.0
+    wu, zu = w[under], zeta[under]
+    l_under = -zu * wu + 1j * wu * np.sqrt((1.0 - zu) * (1.0 + zu))
+    wo, zo = w[~under], zeta[~under]
+    fast = (zo + np.sqrt(zo - 1.0) * np.sqrt(zo + 1.0)) * wo
+    idx = np.arange(w.size)
+    # poles: one per underdamped mode (its pair's conjugate is implied), two per overdamped
+    mode = np.concatenate([idx[under], idx[~under], idx[~under]])
+    lam = np.concatenate([l_under, -wo * wo / fast + 0j, -fast + 0j])
+    other = np.concatenate([np.conj(l_under), -fast + 0j, -wo * wo / fast + 0j])
+    sign = np.concatenate([np.ones(under.sum()), np.ones((~under).sum()),
+                           -np.ones((~under).sum())])
+    first = np.concatenate([l_under, -wo * wo / fast + 0j, -wo * wo / fast + 0j])
+    second = np.concatenate([np.conj(l_under), -fast + 0j, -fast + 0j])
+    den = second - first
+    gain = sign * (other * g_step[mode] - g_imp[mode]) / den
+    weight = np.where(np.isin(np.arange(mode.size), np.arange(under.sum())), 2.0, 1.0)
+    a_eta = sign * other / den  # w_r(0) = a_eta eta0 + a_etad eta'0
+    a_etad = -sign / den
+    return mode, lam, np.exp(lam * T), gain, weight, a_eta, a_etad
 
+
+def _modal_simulation(plan, B, C, D, T, u, x0, return_states, block=BLOCK_LENGTH):
+    """Outputs (and states) of the modal ZOH recursion.
+
+    In the diagonal complex coordinates of :func:`_modal_poles` the model is
+    w_(k+1) = diag(mu) w_k + G u_k, y_k = Re(Cw w_k) + D u_k. Its outputs are computed by the
+    lifted recursion of :func:`_lifted`, specialised to a diagonal transition matrix: the
+    powers mu^i are e^(l i T) (exact, no matrix products), the Markov parameters
+    Re(Cw diag(mu^l) G) cost O(poles) each, and the block starts obey a diagonal
+    recursion. The states, when asked for, come from one first-order filter per pole
+    (scipy.signal.lfilter).
+    """
     w, zeta, Psi, Pinv = plan
     n = w.size
-    N = u.shape[1]
-    p = (Pinv @ B[n:]) @ u  # modal forces, (modes, N)
-    eta0 = Pinv @ x0[:n]
-    etad0 = Pinv @ x0[n:]
-    eta = np.empty((n, N))
-    etad = np.empty((n, N))
-    for j in range(n):
-        wj, zj = float(w[j]), float(zeta[j])
-        if zj < 1.0:
-            l1 = complex(-zj * wj, wj * math.sqrt((1.0 - zj) * (1.0 + zj)))
-            l2 = l1.conjugate()
-        else:
-            fast = (zj + math.sqrt(zj - 1.0) * math.sqrt(zj + 1.0)) * wj
-            l1, l2 = complex(-wj * wj / fast), complex(-fast)
-        g_step = float(sdof.step_response(wj, zj, T))
-        g_imp = float(sdof.impulse_response(wj, zj, T))
-        den = l2 - l1
-        traj = []
-        for lk, sign in ((l1, 1.0), (l2, -1.0)):
-            other = l2 if sign > 0 else l1
-            g = sign * (other * g_step - g_imp) / den
-            start = sign * (other * eta0[j] - etad0[j]) / den
-            mu = complex(np.exp(lk * T))
-            out = signal.lfilter([1.0], [1.0, -mu], g * p[j],
-                                 zi=np.array([mu * start]))[0]
-            traj.append(np.concatenate([[start], out[:-1]]))
-            if zj < 1.0:
-                break  # the second is the conjugate of the first
-        if zj < 1.0:
-            eta[j] = 2.0 * traj[0].real
-            etad[j] = 2.0 * (l1 * traj[0]).real
-        else:
-            eta[j] = (traj[0] + traj[1]).real
-            etad[j] = (l1 * traj[0] + l2 * traj[1]).real
+    m, N = u.shape
+    mode, lam, mu, g, e, a_eta, a_etad = _modal_poles(plan, T)
+    beta = Pinv @ B[n:]  # modal force per unit input, (modes, m)
+    G = g[:, None] * beta[mode]  # (poles, m)
     Cq, Cv = C[:, :n] @ Psi, C[:, n:] @ Psi
-    y = Cq @ eta + D @ u
-    if np.any(Cv):
-        y += Cv @ etad
-    x = np.vstack([Psi @ eta, Psi @ etad]) if return_states else None
-    return y, x
+    Cw = e * (Cq[:, mode] + lam * Cv[:, mode])  # (q, poles)
+    eta0, etad0 = Pinv @ x0[:n], Pinv @ x0[n:]
+    w0 = a_eta * eta0[mode] + a_etad * etad0[mode]
+    q = C.shape[0]
+    L = max(1, min(block, N))
+    nb = -(-N // L)
+    ub = np.zeros((m, nb * L))
+    ub[:, :N] = u
+    U = ub.reshape(m, nb, L).transpose(2, 0, 1).reshape(L * m, nb)  # rows: sample j, input
+    powers = np.exp(np.outer(np.arange(L + 1), lam * T))  # (L + 1, poles): mu^i
+    # block starts: W_(b+1) = mu^L W_b + sum_j mu^(L-1-j) G u[bL + j]
+    R = (powers[L - 1::-1][:, :, None] * G[None]).transpose(1, 0, 2).reshape(-1, L * m)
+    drive = R @ U  # (poles, nb)
+    W = np.empty((lam.size, nb), dtype=complex)
+    wb = w0.astype(complex)
+    muL = powers[L]
+    for b in range(nb):
+        W[:, b] = wb
+        wb = muL * wb + drive[:, b]
+    # outputs in block b at sample i: Re(O mu^i W_b) + sum_{j<i} Re(h_(i-1-j)) u_j + D u_i
+    S = (powers[:L, None, :] * Cw[None]).reshape(L * q, -1)  # (L q, poles)
+    markov = np.einsum("qr,lr,rm->lqm", Cw, powers[:L], G).real  # Re(Cw mu^l G)
+    lag = np.subtract.outer(np.arange(L), np.arange(L)) - 1
+    T4 = np.zeros((L, L, q, m))
+    below = lag >= 0
+    T4[below] = markov[lag[below]]
+    T4[np.arange(L), np.arange(L)] = D
+    Tm = T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
+    Y = (S @ W).real + Tm @ U
+    y = Y.reshape(L, q, nb).transpose(1, 2, 0).reshape(q, nb * L)[:, :N]
+    if not return_states:
+        return y, None
+    from scipy import signal
+
+    eta = np.zeros((n, N))
+    etad = np.zeros((n, N))
+    p = beta @ u
+    for r in range(lam.size):
+        out = signal.lfilter([1.0], [1.0, -mu[r]], g[r] * p[mode[r]],
+                             zi=np.array([mu[r] * w0[r]]))[0]
+        traj = np.concatenate([[w0[r]], out[:-1]])
+        eta[mode[r]] += (e[r] * traj).real
+        etad[mode[r]] += (e[r] * lam[r] * traj).real
+    return y, np.vstack([Psi @ eta, Psi @ etad])
 
 
 #: Smallest number of degrees of freedom for which ``method="auto"`` takes the modal route.
