@@ -264,7 +264,14 @@ def suggest_sampling_time(system, *, samples_per_period: float = 20.0) -> float:
 # ----------------------------------------------------------------------------------------
 
 
-def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH):
+def _flush(a: np.ndarray) -> np.ndarray:
+    """Set subnormal entries to zero, in place: products of matrices full of them run 10
+    to 15 times slower, and they are below any accuracy the recursion has."""
+    a[np.abs(a) < np.finfo(float).tiny] = 0.0
+    return a
+
+
+def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH, phi_block=None):
     """The dense recursion, lifted to blocks of L steps so that it runs as matrix products.
 
     Over a block starting at sample k0 with state x_b,
@@ -274,6 +281,13 @@ def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH):
     ``x_(b+1) = Phi^L x_b + R u_b`` with R = [Phi^(L-1) Gamma ... Gamma]: N/L small steps
     instead of N. The arithmetic is that of the dense recursion, regrouped; it needs no
     eigen-decomposition, so it holds for defective and ill-conditioned Phi alike.
+
+    Set-up: Phi^j Gamma and C Phi^j come from L matrix-vector steps (no n x n products);
+    Phi^L is ``phi_block`` when the caller has it (the ZOH transition matrix over L T,
+    from the closed forms or one matrix exponential), else L - 1 products by squaring;
+    subnormal entries are flushed. The states, when asked for, are the one record formed
+    (all blocks advanced together, L products of Phi with the n x N/L block states), and
+    the outputs are C x + D u from them.
     """
     n, m = gamma.shape
     N = u.shape[1]
@@ -281,48 +295,57 @@ def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH):
     nb = -(-N // L)
     ub = np.zeros((m, nb * L))
     ub[:, :N] = u
-    # U[:, b] stacks u[:, bL], u[:, bL + 1], ..., u[:, bL + L - 1]
-    U = ub.reshape(m, nb, L).transpose(2, 0, 1).reshape(L * m, nb)
-    # Phi^l Gamma for l = 0 .. L-1 by doubling: log2(L) matrix products instead of L small
-    # ones (many small BLAS calls cost more in thread wake-ups than in arithmetic)
-    block, P = gamma, phi
-    while block.shape[1] < L * m:
-        block = np.hstack([block, P @ block])
-        P = P @ P
-    pg = [block[:, j * m:(j + 1) * m] for j in range(L)]
+    phi = _flush(np.array(phi, dtype=float))
+    # Phi^l Gamma, l = 0 .. L-1, by L matrix-vector steps
+    pg = [np.asarray(gamma, dtype=float)]
+    for _ in range(L - 1):
+        pg.append(_flush(phi @ pg[-1]))
+    U = ub.reshape(m, nb, L).transpose(2, 0, 1).reshape(L * m, nb)  # rows: sample, input
     drive = np.hstack(pg[::-1]) @ U  # R @ U, R = [Phi^(L-1) Gamma, ..., Gamma]
-    phiL = np.eye(n)
-    sq, e = phi, L
-    while e:  # Phi^L by repeated squaring
-        if e & 1:
-            phiL = phiL @ sq
-        sq, e = sq @ sq, e >> 1
+    if phi_block is None or L != block:
+        phiL, sq, e = np.eye(n), phi, L
+        while e:  # Phi^L by repeated squaring
+            if e & 1:
+                phiL = _flush(phiL @ sq)
+            e >>= 1
+            if e:
+                sq = _flush(sq @ sq)
+    else:
+        phiL = _flush(np.array(phi_block, dtype=float))
     X = np.empty((n, nb))
     xb = np.asarray(x0, dtype=float)
     for b in range(nb):  # N / L sequential steps
         X[:, b] = xb
         xb = np.einsum("ij,j->i", phiL, xb) + drive[:, b]  # no BLAS thread wake-ups
+    if return_states:
+        x = np.empty((n, nb * L))
+        view = x.reshape(n, nb, L)
+        xs = X.copy()
+        for j in range(L):  # every block advanced one step at a time, together
+            view[:, :, j] = xs
+            xs = phi @ xs + gamma @ ub[:, j::L]
+        x = x[:, :N]
+        return C @ x + D @ u, x
+    q = C.shape[0]
+    rows = [np.asarray(C, dtype=float)]  # C Phi^j, j = 0 .. L - 1
+    for _ in range(L - 1):
+        rows.append(rows[-1] @ phi)
+    stack = np.vstack(rows)
+    markov = np.stack([r @ gamma for r in rows])  # (L, q, m): C Phi^l Gamma
     lag = np.subtract.outer(np.arange(L), np.arange(L)) - 1  # j - 1 - i
-
-    def outputs(Cm, Dm):
-        q = Cm.shape[0]
-        stack, P = Cm, phi  # C Phi^j, j = 0 .. L - 1, by doubling
-        while stack.shape[0] < L * q:
-            stack = np.vstack([stack, stack @ P])
-            P = P @ P
-        stack = stack[:L * q]
-        markov = (stack @ gamma).reshape(L, q, m)  # C Phi^l Gamma
-        T4 = np.zeros((L, L, q, m))
-        below = lag >= 0
-        T4[below] = markov[lag[below]]
-        T4[np.arange(L), np.arange(L)] = Dm
-        T = T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
-        Y = stack @ X + T @ U  # row j q + r: signal r at sample b L + j
-        return Y.reshape(L, q, nb).transpose(1, 2, 0).reshape(q, nb * L)[:, :N]
-
-    y = outputs(C, D)
-    x = outputs(np.eye(n), np.zeros((n, m))) if return_states else None
-    return y, x
+    T4 = np.zeros((L, L, q, m))
+    below = lag >= 0
+    T4[below] = markov[lag[below]]
+    T4[np.arange(L), np.arange(L)] = D
+    T = T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
+    out = np.empty((q, nb * L))
+    view = out.reshape(q, nb, L)
+    chunk = max(1, 2**22 // (L * q))  # blocks per chunk: temporaries of ~32 MB
+    for b0 in range(0, nb, chunk):
+        b1 = min(nb, b0 + chunk)
+        Y = stack @ X[:, b0:b1] + T @ U[:, b0:b1]  # row j q + r: signal r, sample j
+        view[:, b0:b1, :] = Y.reshape(L, q, b1 - b0).transpose(1, 2, 0)
+    return out[:, :N], None
 
 
 def _modal_plan(A, B):
@@ -567,7 +590,8 @@ def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False,
                                  return_states)
     else:
         phi, gamma = zoh(system, T)
-        y, x = _lifted(phi, gamma, C, D, ua, x0a, return_states)
+        phi_block = zoh(system, T * BLOCK_LENGTH)[0] if N >= BLOCK_LENGTH else None
+        y, x = _lifted(phi, gamma, C, D, ua, x0a, return_states, phi_block=phi_block)
     if not return_states:  # an empty state record: python-control's object needs an array
         x = np.empty((0, N))
     labels = {"state_labels": sys.state_labels if return_states else []}
