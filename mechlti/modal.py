@@ -573,9 +573,12 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
     -----
     The modal sum is :math:`\mathbf H(\omega) = \sum_j \boldsymbol\phi_j\boldsymbol\phi_j^T
     /(\omega_j^2 - \omega^2 + 2i\zeta_j\omega_j\omega)` with mass-normalised shapes,
-    evaluated as one matrix product of the (frequencies x modes) table of modal
-    receptances with the (modes x outputs·inputs) table of the products
-    :math:`\phi_{oj}(\boldsymbol\phi_j^T\mathbf E)_i`. A rigid-body mode contributes
+    evaluated as one real matrix product of the (modes x outputs·inputs) table of the
+    products :math:`\phi_{oj}(\boldsymbol\phi_j^T\mathbf E)_i` with the table of modal
+    receptances (real and imaginary parts side by side), which writes the result in place:
+    a view of an (outputs, inputs, frequencies) array. Alternative considered: computing
+    only the upper triangle of a symmetric H and mirroring it — why not: it halves the
+    arithmetic, but the mirrored write costs as much again on this machine's memory. A rigid-body mode contributes
     :math:`1/(-\omega^2 + i\omega c_j)`, infinite at ω = 0, where the receptance of a free
     structure does not exist.
     """
@@ -623,12 +626,13 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
         c = nm.modal_dampings[:m]
         with np.errstate(divide="ignore", invalid="ignore"):
             modal = 1.0 / (lam[None, :] - (w**2)[:, None] + 1j * w[:, None] * c[None, :])
-        weights = phi[out][:, None, :] * (phi.T @ Ein).T[None, :, :]  # (o, i, m)
-        W = weights.reshape(-1, m).T  # (m, o*i)
-        H = np.empty((w.size, W.shape[1]), dtype=complex)
-        H.real = modal.real @ W
-        H.imag = modal.imag @ W
-        H = H.reshape(w.size, out.size, cols.size)
+        # one real matrix product: (pairs x modes) @ (modes x 2F), the modal receptances'
+        # real and imaginary parts interleaved, read back as complex (pairs x F)
+        modal_ri = np.ascontiguousarray(modal.T).view(float)  # (m, 2F)
+        right = phi.T @ Ein  # (m, i)
+        W = (phi[out][:, None, :] * right.T[None, :, :]).reshape(-1, m).T  # (m, o*i)
+        full = (W.T @ modal_ri).view(complex).reshape(out.size, cols.size, w.size)
+        H = np.moveaxis(full, -1, 0)  # (F, o, i), python-control's layout transposed
         if residual and m < n:
             rest = nm.shapes[:, m:]
             lam_rest = nm.eigenvalues[m:]
