@@ -578,9 +578,9 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
     receptances (real and imaginary parts side by side), which writes the result in place:
     a view of an (outputs, inputs, frequencies) array. Alternative considered: computing
     only the upper triangle of a symmetric H and mirroring it — why not: it halves the
-    arithmetic, but the mirrored write costs as much again on this machine's memory. A rigid-body mode contributes
-    :math:`1/(-\omega^2 + i\omega c_j)`, infinite at ω = 0, where the receptance of a free
-    structure does not exist.
+    arithmetic, but the mirrored write costs as much again on this machine's memory. A
+    rigid-body mode contributes :math:`1/(-\omega^2 + i\omega c_j)`, infinite at ω = 0,
+    where the receptance of a free structure does not exist.
     """
     p = _kind(kind)
     w = _v.nonnegative(frequency, "frequency")
