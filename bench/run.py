@@ -323,6 +323,29 @@ def case_simulate_dense_400(mode: str) -> list[Comparison]:
     return _simulate_cases("simulate_dense_400", n, N, mode, "dense", 5.0, {"lsim": 10.0})
 
 
+@case
+def case_simulate_batch(mode: str) -> list[Comparison]:
+    """discrete.simulate of many input records at once against a loop over them."""
+    from mechlti import discrete
+
+    n, R, N = {"full": (50, 64, 10_000), "quick": (50, 64, 10_000), "smoke": (10, 4, 500)}[mode]
+    out = []
+    for local, label in ((0.0, "modal"), (5.0, "dense")):
+        sys = spring_chain(n, local=local).ss("displacement", dofs=[0, n - 1])
+        u = np.random.default_rng(2).standard_normal((R, 1, N))
+        funcs = {"mechlti": lambda sys=sys, u=u: discrete.simulate(sys, 1e-3, u).outputs,
+                 "loop": lambda sys=sys, u=u: [discrete.simulate(sys, 1e-3, u[r]).outputs
+                                              for r in range(R)]}
+        tm = interleaved(funcs, _rounds(mode, 7, 5))
+        batch = funcs["mechlti"]()
+        loop = np.stack(funcs["loop"](), axis=1)
+        rel = float(np.max(np.abs(batch - loop)) / np.max(np.abs(loop)))
+        out.append(Comparison(f"simulate_batch_{label}_loop", tm["mechlti"], tm["loop"],
+                              "a loop of simulate over the records", rel, None,
+                              [f"{R} records of {N:,} steps, {n} dof, the {label} route"]))
+    return out
+
+
 # ---------------------------------------------------------------------------------------
 # modal analysis
 # ---------------------------------------------------------------------------------------
@@ -356,8 +379,13 @@ def case_modal_frf(mode: str) -> list[Comparison]:
     def control():
         return ct.frequency_response(ss, sub).complex
 
-    tm = interleaved({"mechlti": lambda: s.frf(w), "solve": loop, "control": control},
-                     _rounds(mode, 5, 3))
+    def floor():  # allocate the output and write every entry once
+        out = np.empty((F, n, n), dtype=complex)
+        out.fill(1.0)
+        return out
+
+    tm = interleaved({"mechlti": lambda: s.frf(w), "solve": loop, "control": control,
+                      "floor": floor}, _rounds(mode, 5, 3))
     ours = s.frf(w)
     rel = float(np.max(np.abs(ours - loop())) / np.max(np.abs(ours)))
     theirs = np.moveaxis(control(), -1, 0)
@@ -370,6 +398,11 @@ def case_modal_frf(mode: str) -> list[Comparison]:
     return [Comparison("modal_frf_solve", tm["mechlti"], tm["solve"],
                        "numpy.linalg.solve per frequency", rel, 20.0,
                        [size, "max|diff| relative to the largest entry"]),
+            Comparison("modal_frf_floor", tm["mechlti"], tm["floor"],
+                       "allocating and writing the output (memory floor)", 0.0, None,
+                       [size, "the modal sum's arithmetic is 4 F n² m flops (one real matrix "
+                        "product); its ratio to this floor bounds what any faster kernel "
+                        "could gain"]),
             Comparison("modal_frf_control", tm["mechlti"], scaled,
                        "control.frequency_response of ss()", rel_ct, None,
                        [size, f"python-control ran on every tenth frequency ({sub.size}, "

@@ -17,6 +17,7 @@ what ``control.sample_system(..., method="zoh")`` computes.)
 
 from __future__ import annotations
 
+import contextlib
 import math
 from dataclasses import dataclass
 
@@ -42,6 +43,26 @@ __all__ = [
 #: Steps per block of the lifted recursion in :func:`simulate`: the sequential part shrinks
 #: by this factor, the matrix products grow with it.
 BLOCK_LENGTH = 128
+
+#: BLAS threads used by :func:`simulate` and :func:`zoh`. Their matrices are small to
+#: medium, where OpenBLAS's worker threads cost more in wake-ups than they save (measured:
+#: a 100-state simulation 1.0 to 3.6 times slower with two threads than with one, and far
+#: more variable). ``None`` leaves the libraries' own setting alone.
+BLAS_THREADS: int | None = 1
+
+_controller = None
+
+
+def _blas_threads():
+    """A context limiting the BLAS threads to :data:`BLAS_THREADS` (or doing nothing)."""
+    global _controller
+    if BLAS_THREADS is None:
+        return contextlib.nullcontext()
+    if _controller is None:
+        from threadpoolctl import ThreadpoolController
+
+        _controller = ThreadpoolController()
+    return _controller.limit(limits=BLAS_THREADS, user_api="blas")
 
 
 def _sampling_time(value) -> float:
@@ -116,7 +137,8 @@ def zoh(system, sampling_time):
     aug = np.zeros((n + m, n + m))
     aug[:n, :n] = A * T
     aug[:n, n:] = B * T
-    e = linalg.expm(aug)
+    with _blas_threads():
+        e = linalg.expm(aug)
     return e[:n, :n], e[:n, n:]
 
 
@@ -271,6 +293,23 @@ def _flush(a: np.ndarray) -> np.ndarray:
     return a
 
 
+def _blocks(u, L):
+    """Records (R, m, N) as the lifted recursion's input matrix: rows (sample j of the block,
+    input), columns (block b, record r); and the zero-padded records (R, m, nb L)."""
+    R, m, N = u.shape
+    nb = -(-N // L)
+    ub = np.zeros((R, m, nb * L))
+    ub[:, :, :N] = u
+    U = ub.reshape(R, m, nb, L).transpose(3, 1, 2, 0).reshape(L * m, nb * R)
+    return U, ub, nb
+
+
+def _unblock(Y, L, q, R):
+    """The lifted products Y (rows: sample j, signal; columns: block, record) as
+    (record, signal, block, sample j)."""
+    return Y.reshape(L, q, Y.shape[1] // R, R).transpose(3, 1, 2, 0)
+
+
 def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH, phi_block=None):
     """The dense recursion, lifted to blocks of L steps so that it runs as matrix products.
 
@@ -284,24 +323,21 @@ def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH, phi_bloc
 
     Set-up: Phi^j Gamma and C Phi^j come from L matrix-vector steps (no n x n products);
     Phi^L is ``phi_block`` when the caller has it (the ZOH transition matrix over L T,
-    from the closed forms or one matrix exponential), else L - 1 products by squaring;
-    subnormal entries are flushed. The states, when asked for, are the one record formed
-    (all blocks advanced together, L products of Phi with the n x N/L block states), and
-    the outputs are C x + D u from them.
+    from the closed forms or one matrix exponential), else products by squaring;
+    subnormal entries are flushed. ``u`` is (R, m, N), R records run together (their
+    blocks are extra columns of the same products) from x0 (R, n). The states, when asked
+    for, are the one record formed (all blocks advanced together, L products of Phi with
+    the block states), and the outputs are C x + D u from them.
     """
     n, m = gamma.shape
-    N = u.shape[1]
+    R, _, N = u.shape
     L = max(1, min(block, N))
-    nb = -(-N // L)
-    ub = np.zeros((m, nb * L))
-    ub[:, :N] = u
+    U, ub, nb = _blocks(u, L)
     phi = _flush(np.array(phi, dtype=float))
-    # Phi^l Gamma, l = 0 .. L-1, by L matrix-vector steps
-    pg = [np.asarray(gamma, dtype=float)]
+    pg = [np.asarray(gamma, dtype=float)]  # Phi^l Gamma, l = 0 .. L-1
     for _ in range(L - 1):
         pg.append(_flush(phi @ pg[-1]))
-    U = ub.reshape(m, nb, L).transpose(2, 0, 1).reshape(L * m, nb)  # rows: sample, input
-    drive = np.hstack(pg[::-1]) @ U  # R @ U, R = [Phi^(L-1) Gamma, ..., Gamma]
+    drive = (np.hstack(pg[::-1]) @ U).reshape(n, nb, R)  # R u_b for every block and record
     if phi_block is None or L != block:
         phiL, sq, e = np.eye(n), phi, L
         while e:  # Phi^L by repeated squaring
@@ -312,20 +348,24 @@ def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH, phi_bloc
                 sq = _flush(sq @ sq)
     else:
         phiL = _flush(np.array(phi_block, dtype=float))
-    X = np.empty((n, nb))
-    xb = np.asarray(x0, dtype=float)
+    X = np.empty((n, nb, R))
+    xb = np.asarray(x0, dtype=float).T.copy()  # (n, R)
     for b in range(nb):  # N / L sequential steps
         X[:, b] = xb
-        xb = np.einsum("ij,j->i", phiL, xb) + drive[:, b]  # no BLAS thread wake-ups
+        if R == 1:
+            xb = np.einsum("ij,jk->ik", phiL, xb) + drive[:, b]  # no BLAS thread wake-ups
+        else:
+            xb = phiL @ xb + drive[:, b]
     if return_states:
-        x = np.empty((n, nb * L))
-        view = x.reshape(n, nb, L)
-        xs = X.copy()
-        for j in range(L):  # every block advanced one step at a time, together
-            view[:, :, j] = xs
-            xs = phi @ xs + gamma @ ub[:, j::L]
-        x = x[:, :N]
-        return C @ x + D @ u, x
+        x = np.empty((R, n, nb * L))
+        view = x.reshape(R, n, nb, L)
+        xs = X.reshape(n, nb * R).copy()
+        for j in range(L):  # every block of every record advanced one step, together
+            view[:, :, :, j] = xs.reshape(n, nb, R).transpose(2, 0, 1)
+            inp = ub[:, :, j::L].transpose(1, 2, 0).reshape(m, nb * R)
+            xs = phi @ xs + gamma @ inp
+        x = x[:, :, :N]
+        return np.einsum("qn,rnk->rqk", C, x) + np.einsum("qm,rmk->rqk", D, u), x
     q = C.shape[0]
     rows = [np.asarray(C, dtype=float)]  # C Phi^j, j = 0 .. L - 1
     for _ in range(L - 1):
@@ -338,14 +378,15 @@ def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH, phi_bloc
     T4[below] = markov[lag[below]]
     T4[np.arange(L), np.arange(L)] = D
     T = T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
-    out = np.empty((q, nb * L))
-    view = out.reshape(q, nb, L)
-    chunk = max(1, 2**22 // (L * q))  # blocks per chunk: temporaries of ~32 MB
+    out = np.empty((R, q, nb * L))
+    view = out.reshape(R, q, nb, L)
+    chunk = max(1, 2**22 // (L * q * R))  # blocks per chunk: temporaries of ~32 MB
+    Xf = X.reshape(n, nb * R)
     for b0 in range(0, nb, chunk):
         b1 = min(nb, b0 + chunk)
-        Y = stack @ X[:, b0:b1] + T @ U[:, b0:b1]  # row j q + r: signal r, sample j
-        view[:, b0:b1, :] = Y.reshape(L, q, b1 - b0).transpose(1, 2, 0)
-    return out[:, :N], None
+        Y = stack @ Xf[:, b0 * R:b1 * R] + T @ U[:, b0 * R:b1 * R]
+        view[:, :, b0:b1, :] = _unblock(Y, L, q, R)
+    return out[:, :, :N], None
 
 
 def _modal_plan(A, B):
@@ -428,7 +469,7 @@ def _modal_poles(plan, T):
 
 
 def _modal_simulation(plan, B, C, D, T, u, x0, return_states, block=BLOCK_LENGTH):
-    """Outputs (and states) of the modal ZOH recursion.
+    """Outputs (and states) of the modal ZOH recursion, for records u (R, m, N).
 
     In the diagonal complex coordinates of :func:`_modal_poles` the model is
     w_(k+1) = diag(mu) w_k + G u_k, y_k = Re(Cw w_k) + D u_k. Its outputs are computed by the
@@ -436,35 +477,32 @@ def _modal_simulation(plan, B, C, D, T, u, x0, return_states, block=BLOCK_LENGTH
     powers mu^i are e^(l i T) (exact, no matrix products), the Markov parameters
     Re(Cw diag(mu^l) G) cost O(poles) each, and the block starts obey a diagonal
     recursion. The states, when asked for, come from one first-order filter per pole
-    (scipy.signal.lfilter).
+    and record (scipy.signal.lfilter).
     """
     w, zeta, Psi, Pinv = plan
     n = w.size
-    m, N = u.shape
+    R, m, N = u.shape
     mode, lam, mu, g, e, a_eta, a_etad = _modal_poles(plan, T)
     beta = Pinv @ B[n:]  # modal force per unit input, (modes, m)
     G = g[:, None] * beta[mode]  # (poles, m)
     Cq, Cv = C[:, :n] @ Psi, C[:, n:] @ Psi
     Cw = e * (Cq[:, mode] + lam * Cv[:, mode])  # (q, poles)
-    eta0, etad0 = Pinv @ x0[:n], Pinv @ x0[n:]
-    w0 = a_eta * eta0[mode] + a_etad * etad0[mode]
+    eta0, etad0 = x0[:, :n] @ Pinv.T, x0[:, n:] @ Pinv.T  # (R, modes)
+    w0 = a_eta * eta0[:, mode] + a_etad * etad0[:, mode]  # (R, poles)
     q = C.shape[0]
     L = max(1, min(block, N))
-    nb = -(-N // L)
-    ub = np.zeros((m, nb * L))
-    ub[:, :N] = u
-    U = ub.reshape(m, nb, L).transpose(2, 0, 1).reshape(L * m, nb)  # rows: sample j, input
+    U, ub, nb = _blocks(u, L)
     powers = np.exp(np.outer(np.arange(L + 1), lam * T))  # (L + 1, poles): mu^i
     # block starts: W_(b+1) = mu^L W_b + sum_j mu^(L-1-j) G u[bL + j]
-    R = (powers[L - 1::-1][:, :, None] * G[None]).transpose(1, 0, 2).reshape(-1, L * m)
-    drive = R @ U  # (poles, nb)
-    W = np.empty((lam.size, nb), dtype=complex)
-    wb = w0.astype(complex)
-    muL = powers[L]
+    Rm = (powers[L - 1::-1][:, :, None] * G[None]).transpose(1, 0, 2).reshape(-1, L * m)
+    drive = (Rm @ U).reshape(lam.size, nb, R)
+    W = np.empty((lam.size, nb, R), dtype=complex)
+    wb = w0.T.astype(complex)  # (poles, R)
+    muL = powers[L][:, None]
     for b in range(nb):
         W[:, b] = wb
         wb = muL * wb + drive[:, b]
-    # outputs in block b at sample i: Re(O mu^i W_b) + sum_{j<i} Re(h_(i-1-j)) u_j + D u_i
+    # outputs in block b at sample i: Re(Cw mu^i W_b) + sum_{j<i} Re(h_(i-1-j)) u_j + D u_i
     S = (powers[:L, None, :] * Cw[None]).reshape(L * q, -1)  # (L q, poles)
     markov = np.einsum("qr,lr,rm->lqm", Cw, powers[:L], G).real  # Re(Cw mu^l G)
     lag = np.subtract.outer(np.arange(L), np.arange(L)) - 1
@@ -473,26 +511,56 @@ def _modal_simulation(plan, B, C, D, T, u, x0, return_states, block=BLOCK_LENGTH
     T4[below] = markov[lag[below]]
     T4[np.arange(L), np.arange(L)] = D
     Tm = T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
-    Y = (S @ W).real + Tm @ U
-    y = Y.reshape(L, q, nb).transpose(1, 2, 0).reshape(q, nb * L)[:, :N]
+    out = np.empty((R, q, nb * L))
+    view = out.reshape(R, q, nb, L)
+    chunk = max(1, 2**22 // (L * q * R))
+    Wf = W.reshape(lam.size, nb * R)
+    for b0 in range(0, nb, chunk):
+        b1 = min(nb, b0 + chunk)
+        Y = (S @ Wf[:, b0 * R:b1 * R]).real + Tm @ U[:, b0 * R:b1 * R]
+        view[:, :, b0:b1, :] = _unblock(Y, L, q, R)
+    y = out[:, :, :N]
     if not return_states:
         return y, None
     from scipy import signal
 
-    eta = np.zeros((n, N))
-    etad = np.zeros((n, N))
-    p = beta @ u
-    for r in range(lam.size):
-        out = signal.lfilter([1.0], [1.0, -mu[r]], g[r] * p[mode[r]],
-                             zi=np.array([mu[r] * w0[r]]))[0]
-        traj = np.concatenate([[w0[r]], out[:-1]])
-        eta[mode[r]] += (e[r] * traj).real
-        etad[mode[r]] += (e[r] * lam[r] * traj).real
-    return y, np.vstack([Psi @ eta, Psi @ etad])
+    x = np.empty((R, 2 * n, N))
+    for rec in range(R):
+        eta = np.zeros((n, N))
+        etad = np.zeros((n, N))
+        p = beta @ u[rec]
+        for r in range(lam.size):
+            start = w0[rec, r]
+            flt = signal.lfilter([1.0], [1.0, -mu[r]], g[r] * p[mode[r]],
+                                 zi=np.array([mu[r] * start]))[0]
+            traj = np.concatenate([[start], flt[:-1]])
+            eta[mode[r]] += (e[r] * traj).real
+            etad[mode[r]] += (e[r] * lam[r] * traj).real
+        x[rec] = np.vstack([Psi @ eta, Psi @ etad])
+    return y, x
 
 
 #: Smallest number of degrees of freedom for which ``method="auto"`` takes the modal route.
 MODAL_MIN_DOF = 8
+
+
+def _simulate(system, sys, T, ua, x0a, C, D, N, n, method, return_states):
+    """The route choice and the recursion of :func:`simulate` (inputs validated)."""
+    plan = None
+    if method == "modal" or (method == "auto" and n >= 2 * MODAL_MIN_DOF):
+        plan = _modal_plan(np.asarray(sys.A, float), np.asarray(sys.B, float))
+        if plan is None and method == "modal":
+            raise ValueError("method='modal' needs a second-order model (MultiDofSystem.ss) with "
+                             "classical damping, positive natural frequencies and no mode "
+                             "within 1e-6 of critical damping; use method='dense'")
+    if plan is not None:
+        y, x = _modal_simulation(plan, np.asarray(sys.B, float), C, D, T, ua, x0a,
+                                 return_states)
+    else:
+        phi, gamma = zoh(system, T)
+        phi_block = zoh(system, T * BLOCK_LENGTH)[0] if N >= BLOCK_LENGTH else None
+        y, x = _lifted(phi, gamma, C, D, ua, x0a, return_states, phi_block=phi_block)
+    return y, x
 
 
 def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False,
@@ -507,9 +575,12 @@ def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False,
         Sampling interval T, > 0 [s]
     u : array_like
         Input samples: shape (N,) for one input, (m, N) for m inputs (python-control's
-        convention). Sample k is held on :math:`[kT, (k+1)T)` [unit of the input]
+        convention), or (R, m, N) for a batch of R records run in one pass (they share
+        the set-up, and their blocks are columns of the same matrix products). Sample k
+        is held on :math:`[kT, (k+1)T)` [unit of the input]
     x0 : array_like, optional
-        Initial state, zeros by default [unit of the state]
+        Initial state, zeros by default; (R, n) gives each record of a batch its own
+        [unit of the state]
     return_states : bool, optional
         Also return the states (n x N numbers; off by default because a large system over a
         long horizon makes many).
@@ -524,7 +595,8 @@ def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False,
     -------
     control.TimeResponseData
         ``time`` :math:`kT`, ``outputs`` :math:`\mathbf C\mathbf x[k] + \mathbf D\mathbf u[k]`,
-        ``inputs``, and ``states`` when asked for (otherwise an empty, 0 x N, record).
+        ``inputs``, and ``states`` when asked for (otherwise an empty, 0 x N, record); for
+        a batch, python-control's multi-trace layout (signals, records, samples).
 
     Notes
     -----
@@ -561,42 +633,40 @@ def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False,
     sys = _continuous(system)
     n, m = sys.nstates, sys.ninputs
     ua = _v.real(u, "u")
+    batch = ua.ndim == 3
     if ua.ndim == 1 and m == 1:
         ua = ua[np.newaxis, :]
-    if ua.ndim != 2 or ua.shape[0] != m:
-        raise ValueError(f"u must have shape (N,) for one input or ({m}, N) for {m} inputs; "
-                         f"got shape {np.shape(u)}")
-    N = ua.shape[1]
-    if N < 1:
-        raise ValueError("u must hold at least one sample; got 0")
+    if ua.ndim == 2:
+        ua = ua[np.newaxis]
+    if ua.ndim != 3 or ua.shape[1] != m:
+        raise ValueError(f"u must have shape (N,) for one input, ({m}, N) for {m} inputs, or "
+                         f"(records, {m}, N) for a batch; got shape {np.shape(u)}")
+    R, _, N = ua.shape
+    if N < 1 or R < 1:
+        raise ValueError(f"u must hold at least one sample of one record; got shape "
+                         f"{np.shape(u)}")
     if x0 is None:
-        x0a = np.zeros(n)
+        x0a = np.zeros((R, n))
     else:
-        x0a = _v.real(x0, "x0").reshape(-1)
-        if x0a.size != n:
-            raise ValueError(f"x0 must hold {n} states; got {x0a.size}")
+        x0a = _v.real(x0, "x0")
+        if x0a.shape == (n,) or x0a.size == n:
+            x0a = np.broadcast_to(x0a.reshape(n), (R, n))
+        elif x0a.shape != (R, n):
+            raise ValueError(f"x0 must hold {n} states (or ({R}, {n}) for a batch of {R} "
+                             f"records); got shape {x0a.shape}")
     C, D = np.asarray(sys.C, float), np.asarray(sys.D, float)
     if method not in ("auto", "dense", "modal"):
         raise ValueError(f"method must be 'auto', 'dense' or 'modal'; got {method!r}")
-    plan = None
-    if method == "modal" or (method == "auto" and n >= 2 * MODAL_MIN_DOF):
-        plan = _modal_plan(np.asarray(sys.A, float), np.asarray(sys.B, float))
-        if plan is None and method == "modal":
-            raise ValueError("method='modal' needs a second-order model (MultiDofSystem.ss) with "
-                             "classical damping, positive natural frequencies and no mode "
-                             "within 1e-6 of critical damping; use method='dense'")
-    if plan is not None:
-        y, x = _modal_simulation(plan, np.asarray(sys.B, float), C, D, T, ua, x0a,
-                                 return_states)
-    else:
-        phi, gamma = zoh(system, T)
-        phi_block = zoh(system, T * BLOCK_LENGTH)[0] if N >= BLOCK_LENGTH else None
-        y, x = _lifted(phi, gamma, C, D, ua, x0a, return_states, phi_block=phi_block)
-    if not return_states:  # an empty state record: python-control's object needs an array
-        x = np.empty((0, N))
+    with _blas_threads():
+        y, x = _simulate(system, sys, T, ua, x0a, C, D, N, n, method, return_states)
     labels = {"state_labels": sys.state_labels if return_states else []}
-    return ct.TimeResponseData(
-        np.arange(N) * T, y, x, ua,
-        issiso=(sys.ninputs == 1 and sys.noutputs == 1), output_labels=sys.output_labels,
-        input_labels=sys.input_labels, sysname=sys.name, return_x=return_states,
-        title=f"ZOH simulation of {sys.name}, T = {T:g} s", **labels)
+    common = dict(output_labels=sys.output_labels, input_labels=sys.input_labels,
+                  sysname=sys.name, return_x=return_states,
+                  title=f"ZOH simulation of {sys.name}, T = {T:g} s", **labels)
+    if batch:  # python-control's traces: (signals, records, samples)
+        xs = x.transpose(1, 0, 2) if return_states else np.empty((0, R, N))
+        return ct.TimeResponseData(np.arange(N) * T, y.transpose(1, 0, 2), xs,
+                                   ua.transpose(1, 0, 2), multi_trace=True, **common)
+    x = x[0] if return_states else np.empty((0, N))  # python-control needs an array
+    return ct.TimeResponseData(np.arange(N) * T, y[0], x, ua[0],
+                               issiso=(sys.ninputs == 1 and sys.noutputs == 1), **common)

@@ -245,13 +245,14 @@ def test_multidof_matches_dense_and_control():
         (lambda s: discrete.simulate(s, -0.1, [1.0]), ValueError,
          r"sampling_time must be finite and > 0; got -0.1"),
         (lambda s: discrete.simulate(s, 0.1, np.ones((2, 5))), ValueError,
-         r"u must have shape \(N,\) for one input or \(1, N\) for 1 inputs; got shape \(2, 5\)"),
+         r"u must have shape \(N,\) for one input, \(1, N\) for 1 inputs, or \(records, 1, N\) "
+         r"for a batch; got shape \(2, 5\)"),
         (lambda s: discrete.simulate(s, 0.1, [1.0, np.nan]), ValueError,
          r"u must be finite; got nan at index 1"),
         (lambda s: discrete.simulate(s, 0.1, [1.0, 2.0], x0=[1.0]), ValueError,
-         r"x0 must hold 2 states; got 1"),
+         r"x0 must hold 2 states \(or \(1, 2\) for a batch of 1 records\); got shape \(1,\)"),
         (lambda s: discrete.simulate(s, 0.1, []), ValueError,
-         r"u must hold at least one sample; got 0"),
+         r"u must hold at least one sample of one record; got shape \(0,\)"),
         (lambda s: discrete.zoh("spring", 0.1), TypeError, r"system must be a SecondOrderSystem"),
         (lambda s: discrete.zoh(ct.tf([1], [1, 1], 0.1), 0.1), ValueError,
          r"system must be continuous-time; got dt = 0.1"),
@@ -315,3 +316,43 @@ def test_simulate_modal_route_is_refused_where_it_is_not_exact():
     np.testing.assert_array_equal(r.outputs, d.outputs)
     with pytest.raises(ValueError, match=r"method must be 'auto', 'dense' or 'modal'; got 'fast'"):
         discrete.simulate(local, 1e-3, np.ones((2, 5)), method="fast")
+
+
+@pytest.mark.parametrize("method", ["dense", "modal"])
+def test_simulate_a_batch_in_one_pass_equals_the_records_one_by_one(method):
+    s = _classical_chain(12, 0.5, 2e-4)
+    sys = s.ss(["displacement", "acceleration"], dofs=[0, 11])
+    rng = np.random.default_rng(5)
+    R, N = 4, 700  # not a whole number of blocks
+    u = rng.standard_normal((R, 2, N))
+    x0 = rng.standard_normal((R, 24)) * 1e-3
+    batch = discrete.simulate(sys, 1e-3, u, x0, method=method, return_states=True)
+    assert batch.outputs.shape == (4, R, N) and batch.states.shape == (24, R, N)
+    for r in range(R):
+        one = discrete.simulate(sys, 1e-3, u[r], x0[r], method=method, return_states=True)
+        scale = np.abs(one.outputs).max()
+        np.testing.assert_allclose(batch.outputs[:, r], one.outputs, rtol=0, atol=1e-12 * scale)
+        np.testing.assert_allclose(batch.states[:, r], one.states, rtol=0,
+                                   atol=1e-12 * np.abs(one.states).max())
+    shared = discrete.simulate(sys, 1e-3, u, x0[0], method=method)  # one x0 for all
+    first = discrete.simulate(sys, 1e-3, u[0], x0[0], method=method)
+    np.testing.assert_allclose(shared.outputs[:, 0], first.outputs, rtol=0,
+                               atol=1e-12 * np.abs(first.outputs).max())
+
+
+def test_simulate_leaves_the_blas_threads_alone():
+    from threadpoolctl import threadpool_info
+
+    before = [i["num_threads"] for i in threadpool_info()]
+    s = _classical_chain(10, 0.5, 2e-4)
+    discrete.simulate(s, 1e-3, np.ones((2, 300)))
+    assert [i["num_threads"] for i in threadpool_info()] == before
+    old = discrete.BLAS_THREADS
+    try:
+        discrete.BLAS_THREADS = None  # the opt-out
+        r = discrete.simulate(s, 1e-3, np.ones((2, 300)))
+    finally:
+        discrete.BLAS_THREADS = old
+    np.testing.assert_allclose(r.outputs, discrete.simulate(s, 1e-3, np.ones((2, 300))).outputs,
+                               rtol=1e-13)
+
