@@ -459,6 +459,77 @@ def case_modal_simulate(mode: str) -> list[Comparison]:
 
 
 # ---------------------------------------------------------------------------------------
+# identification
+# ---------------------------------------------------------------------------------------
+
+
+@case
+def case_identify_fits(mode: str) -> list[Comparison]:
+    """fit_free_decay and fit_frf against scipy.optimize.curve_fit of the same models from
+    the same starts."""
+    from scipy import optimize
+
+    from mechlti import identify, sdof
+
+    N = {"full": 100_000, "quick": 100_000, "smoke": 2_000}[mode]
+    rng = np.random.default_rng(3)
+    wn, zeta = 2 * np.pi * 2.0, 0.02
+    t = np.linspace(0.0, 30.0, N)  # 2,500 samples per period at full size
+    x = 0.1 + sdof.free_response(wn, zeta, t, 1.0, 0.0)
+    x = x + 0.01 * rng.standard_normal(N)
+    start = identify._prony(t, x)[0]
+    w0 = float(np.sqrt(abs(start[0] * start[1])))
+    z0 = float(-np.real(start[0] + start[1]) / (2 * w0))
+
+    def decay_model(tt, w, z, a, b, c):
+        wd = w * np.sqrt(1 - z * z)
+        return c + np.exp(-z * w * tt) * (a * np.cos(wd * tt) + b * np.sin(wd * tt))
+
+    def decay_curve_fit():
+        return optimize.curve_fit(decay_model, t, x, p0=[w0, z0, 1.0, 0.0, 0.0])[0]
+
+    w = np.linspace(0.5 * wn, 1.5 * wn, N)
+    H = 3.0 / (wn**2 - w**2 + 2j * zeta * wn * w)
+    H = H * (1 + 0.01 * rng.standard_normal(N))
+    hp = identify.half_power(w, H)
+
+    def frf_model(ww, wr, z, ar, ai):
+        h = (ar + 1j * ai) / (wr**2 - ww**2 + 2j * z * wr * ww)
+        return np.concatenate([h.real, h.imag])
+
+    def frf_curve_fit():
+        return optimize.curve_fit(frf_model, w, np.concatenate([H.real, H.imag]),
+                                  p0=[hp.natural_frequency, hp.damping_ratio, 1.0, 0.0])[0]
+
+    tm = interleaved({"decay": lambda: identify.fit_free_decay(t, x),
+                      "decay_curve_fit": decay_curve_fit,
+                      "frf": lambda: identify.fit_frf(w, H),
+                      "frf_curve_fit": frf_curve_fit}, _rounds(mode, 5, 3))
+    ours_d = identify.fit_free_decay(t, x)
+    cf_d = decay_curve_fit()
+    ours_f = identify.fit_frf(w, H)
+    cf_f = frf_curve_fit()
+    dd = max(abs(ours_d.natural_frequency - cf_d[0]) / cf_d[0],
+             abs(ours_d.damping_ratio - cf_d[1]) / cf_d[1])
+    df = max(abs(ours_f.natural_frequency - cf_f[0]) / cf_f[0],
+             abs(ours_f.damping_ratio - cf_f[1]) / cf_f[1])
+    return [
+        Comparison("identify_fits_decay_curve_fit", tm["decay"], tm["decay_curve_fit"],
+                   "scipy.optimize.curve_fit of the underdamped decay from the Prony start",
+                   dd, None, [f"{N:,}-sample decay, 1 % noise; max|diff| the relative "
+                              "difference of wn and zeta between the two optima",
+                              "curve_fit is handed the Prony start (computed outside its "
+                              "timing) and the regime; fit_free_decay finds its start itself "
+                              "and fits any regime"]),
+        Comparison("identify_fits_frf_curve_fit", tm["frf"], tm["frf_curve_fit"],
+                   "scipy.optimize.curve_fit of the single-mode receptance from the "
+                   "half-power start", df, None,
+                   [f"{N:,}-point FRF, 1 % multiplicative noise; curve_fit is handed the "
+                    "half-power start, fit_frf finds it itself"]),
+    ]
+
+
+# ---------------------------------------------------------------------------------------
 # modeling
 # ---------------------------------------------------------------------------------------
 

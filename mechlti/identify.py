@@ -164,13 +164,30 @@ def _record(t, x):
     return t, x
 
 
-def _dominant_period(t, x):
-    """Period of the strongest spectral line of x (zero-padded FFT, parabolic peak)."""
+def _dominant_period(t, x, differenced: bool):
+    """Period of the strongest spectral line of x (zero-padded FFT, parabolic peak).
+
+    ``differenced``: the spectrum of the first difference of x, which takes out the offset
+    and the decay's slow envelope but raises the noise by the ratio of the sampling rate
+    to the signal's frequency; otherwise that of x less its linear trend, which keeps the
+    noise down but lets a fast decay's envelope dominate. Lines that do not fit 1.5 cycles
+    into the record are passed over.
+    """
     h = float(np.median(np.diff(t)))
-    y = np.diff(x)  # the difference takes out the offset and the slow drift of a decay
-    n = 1 << int(np.ceil(np.log2(8 * y.size)))
+    if differenced:
+        y = np.diff(x)
+    else:
+        A = np.column_stack([np.ones_like(t), t - t[0]])
+        coef, *_ = np.linalg.lstsq(A, x, rcond=None)
+        y = x - A @ coef
+    # zero padding to 8 times the record (2 times for long ones, whose bins are fine
+    # already): the parabolic peak then errs by a small fraction of a bin
+    n = 1 << int(np.ceil(np.log2((8 if y.size < 16384 else 2) * y.size)))
     spec = np.abs(np.fft.rfft(y * np.hanning(y.size), n))
-    k = int(np.argmax(spec[1:])) + 1
+    kmin = max(1, int(np.ceil(1.5 * n * h / max(t[-1] - t[0], h))))
+    if kmin >= spec.size - 1:
+        return None
+    k = int(np.argmax(spec[kmin:])) + kmin
     if k >= spec.size - 1:
         return None
     a, b, c = np.log(spec[k - 1:k + 2] + 1e-300)
@@ -184,13 +201,41 @@ def _prony(t, x, period=None):
     x[k] = a1 x[k - L] + a2 x[k - 2L] + c (Prony's method).
 
     A lag of about a quarter of the dominant period keeps the regression well conditioned
-    under noise (at one sample it would mostly fit the noise). Returns the two continuous
-    eigenvalues, the offset c / (1 - a1 - a2) and the noise level from the prediction
-    residual, or None when the fit is degenerate.
+    under noise (at one sample it would mostly fit the noise). Without a period it starts
+    from both spectral estimates of :func:`_dominant_period` and keeps the fit whose modes
+    explain more of the record's variance. Returns the two continuous eigenvalues, the offset
+    c / (1 - a1 - a2) and the noise level from the prediction residual, or None when the
+    fit is degenerate.
     """
-    h = float(np.median(np.diff(t)))
     if period is None:
-        period = _dominant_period(t, x)
+        fits = [_prony_from(t, x, _dominant_period(t, x, d)) for d in (True, False)]
+        fits = [f for f in fits if f is not None and np.all(np.isfinite(f[0]))]
+        if not fits:
+            return None
+        return max(fits, key=lambda f: _explained(t, x, f[0]))
+    return _prony_from(t, x, period)
+
+
+def _explained(t, x, lam) -> float:
+    """Fraction of the record's variance that the modes lam (plus a constant) explain."""
+    tt = t - t[0]
+    with np.errstate(over="ignore", invalid="ignore"):
+        if abs(lam[0].imag) > 0:
+            env = np.exp(lam[0].real * tt)
+            basis = [env * np.cos(lam[0].imag * tt), env * np.sin(lam[0].imag * tt)]
+        else:
+            basis = [np.exp(lam[0].real * tt), np.exp(lam[1].real * tt)]
+    M = np.column_stack([*basis, np.ones_like(tt)])
+    if not np.all(np.isfinite(M)):
+        return -np.inf
+    coef, *_ = np.linalg.lstsq(M, x, rcond=None)
+    r = x - M @ coef
+    ss = float(np.sum((x - x.mean()) ** 2))
+    return 1.0 - float(r @ r) / ss if ss > 0 else -np.inf
+
+
+def _prony_from(t, x, period):
+    h = float(np.median(np.diff(t)))
     out = None
     for _ in range(3):  # the lag follows the period found by the previous pass
         lag = 1 if period is None else int(min(max(round(0.25 * period / h), 1),
@@ -213,13 +258,18 @@ def _prony(t, x, period=None):
 
 
 def _window_fit(t, x, centre, w, half, sigma=0.0):
-    """e^(-sigma tau) (a cos(w tau) + b sin(w tau)) + c over |tau| <= half, tau = t - centre."""
-    win = np.abs(t - centre) <= half
-    tau = t[win] - centre
+    """e^(-sigma tau) (a cos(w tau) + b sin(w tau)) + c over |tau| <= half, tau = t - centre.
+
+    The window is a slice of the sorted times (found by bisection), not a mask over the
+    whole record."""
+    lo, hi = np.searchsorted(t, [centre - half, centre + half], side="left")
+    while hi < t.size and t[hi] - centre <= half:  # side="right" for the upper end
+        hi += 1
+    tau = t[lo:hi] - centre
     env = np.exp(-sigma * tau)
     M = np.column_stack([env * np.cos(w * tau), env * np.sin(w * tau), np.ones_like(tau)])
-    coef, *_ = np.linalg.lstsq(M, x[win], rcond=None)
-    return coef, int(win.sum())
+    coef, *_ = np.linalg.lstsq(M, x[lo:hi], rcond=None)
+    return coef, int(hi - lo)
 
 
 def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
@@ -464,38 +514,56 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     t, x = _record(t, x)
     tt = t - t[0]
 
-    def design(theta):
+    M = np.empty((tt.size, 3))
+    M[:, 2] = 1.0
+
+    def design(theta):  # one kernel evaluation: the first row of e^(A t), both columns
         wn, zeta = math.exp(theta[0]), abs(theta[1])
-        return np.column_stack([sdof.free_response(wn, zeta, tt, 1.0, 0.0),
-                                sdof.free_response(wn, zeta, tt, 0.0, 1.0), np.ones_like(tt)])
+        k = sdof._Kernel(np.full(tt.size, zeta), wn * tt)
+        M[:, 0] = k.phi11()
+        M[:, 1] = k.q / wn
+        return M
+
+    def project(M):
+        """x0, v0, offset by least squares: the 3 x 3 normal equations, with lstsq as the
+        fallback when they are too ill-conditioned to trust."""
+        G = M.T @ M
+        if np.linalg.cond(G) < 1e10:
+            return np.linalg.solve(G, M.T @ x)
+        return np.linalg.lstsq(M, x, rcond=None)[0]
 
     def residual(theta):
         M = design(theta)
-        coef, *_ = np.linalg.lstsq(M, x, rcond=None)
-        return M @ coef - x
+        return M @ project(M) - x
 
-    starts = []
-    pr = _prony(t, x)
-    if pr is not None:
-        lam = pr[0]
-        if np.all(np.isfinite(lam)):
+    def prony_start():
+        pr = _prony(t, x)
+        if pr is not None and np.all(np.isfinite(pr[0])):
+            lam = pr[0]
             wn0 = float(np.sqrt(np.abs(lam[0] * lam[1])))
             if wn0 > 0:
-                starts.append((wn0, float(-np.real(lam[0] + lam[1]) / (2 * wn0))))
-    try:
-        d = fit_decrement(t, x)
-        starts.append((d.natural_frequency, d.damping_ratio))
-    except ValueError:
-        pass
+                return [(wn0, float(-np.real(lam[0] + lam[1]) / (2 * wn0)))]
+        return []
+
+    def decrement_start():
+        try:
+            d = fit_decrement(t, x)
+        except ValueError:
+            return []
+        return [(d.natural_frequency, d.damping_ratio)]
+
     span = tt[-1]
-    grid = [(2 * np.pi / span * k, z) for k in (1.0, 4.0, 16.0) for z in (0.1, 1.0, 3.0)]
+
+    def grid():
+        return [(2 * np.pi / span * k, z) for k in (1.0, 4.0, 16.0) for z in (0.1, 1.0, 3.0)]
+
     ss_tot = float(np.sum((x - x.mean()) ** 2))
     best = None
-    # the grid of starts too when the informed starts fit badly, or when the record is
+    # groups of starts, each tried only when the ones before fit badly or the record is
     # heavily damped: a single hump under noise has local minima far from the truth (at
     # 20 dB and zeta = 0.9 about one record in five lands on one from the informed starts)
-    for group in (starts, grid):
-        for wn0, z0 in group:
+    for group in (prony_start, decrement_start, grid):
+        for wn0, z0 in group():
             if not (np.isfinite(wn0) and wn0 > 0 and np.isfinite(z0)):
                 continue
             sol = optimize.least_squares(residual, [math.log(wn0), max(z0, 1e-4)], method="lm",
@@ -507,7 +575,7 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     theta = best.x
     wn, zeta = math.exp(theta[0]), abs(float(theta[1]))
     M = design(theta)
-    coef, *_ = np.linalg.lstsq(M, x, rcond=None)
+    coef, *_ = np.linalg.lstsq(M, x, rcond=None)  # the reported coefficients: lstsq
     r = M @ coef - x
     dof = max(x.size - 5, 1)
     s2 = float(r @ r) / dof
@@ -760,11 +828,17 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
     peak = float(w[np.argmax(np.abs(H) / np.maximum(w, 1e-300) ** power)])
     starts += [(max(peak, w[0] if w[0] > 0 else w[1]), z) for z in (0.05, 0.3, 1.0)]
     best = None
+    norm2 = float(np.sum(np.abs(H) ** 2))
     for wn0, z0 in starts:
         sol = optimize.least_squares(residual, [math.log(wn0), z0], method="lm", xtol=1e-15,
                                      ftol=1e-15, gtol=1e-15, max_nfev=2000)
         if best is None or sol.cost < best.cost:
             best = sol
+        # the fit criterion: the single mode explains 99 % of the data's energy (relative
+        # residual below 0.1) at a damping ratio away from 0; the other starts only serve
+        # fits that miss it
+        if 2 * best.cost <= 0.01 * norm2 and abs(best.x[1]) > 1e-6:
+            break
     wn, zeta = math.exp(best.x[0]), abs(float(best.x[1]))
     shape = _frf_shape(w, wn, zeta, power)
     A = complex(np.vdot(shape, H) / np.vdot(shape, shape))
