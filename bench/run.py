@@ -602,14 +602,25 @@ def case_lagrange_chain(mode: str) -> list[Comparison]:
 
     sizes = {"full": (6, 10), "quick": (6, 10), "smoke": (2,)}[mode]
     out = []
+    from sympy.core.cache import clear_cache
+
     for n in sizes:
         def ours(n=n):
+            clear_cache()
             q, T, V, D, par, _ = pendulum_chain(n)
             return LagrangeModel(q, T, V, D).linearize({qi: 0.0 for qi in q}, par)
 
-        funcs = {"mechlti": ours, "hessian": lambda n=n: _hessian_route(n)}
+        def hessian(n=n):
+            clear_cache()
+            return _hessian_route(n)
+
+        def lagranges_method(n=n):
+            clear_cache()
+            return _lagranges_method(n)
+
+        funcs = {"mechlti": ours, "hessian": hessian}
         if n <= 6:  # LagrangesMethod + linearize takes minutes per call at n = 10
-            funcs["lagranges_method"] = lambda n=n: _lagranges_method(n)
+            funcs["lagranges_method"] = lagranges_method
         tm = interleaved(funcs, _rounds(mode, 5, 3))
         lin = ours()
         M, C, K = _hessian_route(n)
@@ -617,8 +628,9 @@ def case_lagrange_chain(mode: str) -> list[Comparison]:
                    ((lin.mass, M), (lin.damping, C), (lin.stiffness, K)))
         out.append(Comparison(f"lagrange_chain_{n}_hessian", tm["mechlti"], tm["hessian"],
                               "plain-symbol Hessians of T, V and D (numbers first)", diff, 1.5,
-                              [f"n = {n} links; both sides build the energies from scratch; "
-                               "max|diff| over M, C and K"]))
+                              [f"n = {n} links; both sides build the energies from scratch "
+                               "with sympy's cache cleared (as in a fresh script); max|diff| "
+                               "over M, C and K"]))
         if "lagranges_method" in funcs:
             Mi = np.linalg.inv(lin.mass)
             A_ours = np.block([[np.zeros((n, n)), np.eye(n)],
@@ -671,7 +683,10 @@ def case_lagrange_sweep(mode: str) -> list[Comparison]:
     acc = np.linspace(0.0, 20.0, n)
     par = {"M": 500.0, "m": 50.0, "l": 1.0, "c": 5.0, "g": 9.81}
 
+    from sympy.core.cache import clear_cache
+
     def ours():  # from a fresh model: equations, symbolic work and lambdify timed too
+        clear_cache()
         crane = models.overhead_crane()
         sweep = crane.linearizer({"theta": sp.atan(a_sym / g_sym)}, inputs={"u_ddot": a_sym})
         return sweep(a=acc, g=9.81, l=1.0, m=50.0, c=5.0)
@@ -679,11 +694,13 @@ def case_lagrange_sweep(mode: str) -> list[Comparison]:
     loop_n = n // 10  # 10 % of the points: the loop costs about 0.3 ms a point
 
     def loop():
+        clear_cache()
         crane = models.overhead_crane()
         return [crane.linearize({"theta": np.arctan(x / 9.81)}, par, inputs={"u_ddot": x})
                 for x in acc[:loop_n]]
 
     def lambdified():
+        clear_cache()
         args, funs = _crane_lambdify_sweep()
         vals = {"c": 5.0, "g": 9.81, "l": 1.0, "m": 50.0, "a": acc}
         M, C, K = (np.broadcast_to(np.asarray(x, float), acc.shape)
@@ -708,7 +725,8 @@ def case_lagrange_sweep(mode: str) -> list[Comparison]:
     return [
         Comparison("lagrange_sweep_lambdify", tm["mechlti"], tm["lambdify"],
                    "sympy LagrangesMethod + lambdify, by hand", rel_l, 2.0,
-                   [f"{n:,} cart accelerations; both sides start from the model's energies"]),
+                   [f"{n:,} cart accelerations; both sides start from the model's energies, "
+                    "with sympy's cache cleared"]),
         Comparison("lagrange_sweep_loop", tm["mechlti"],
                    Timing(lp.median * f, lp.q1 * f, lp.q3 * f, lp.rounds),
                    "LagrangeModel.linearize loop", rel_loop, None,

@@ -1029,6 +1029,70 @@ class LagrangeModel:
         terms = [[term.subs(eq) for term in sp.Add.make_args(fi)] for fi in static]
         return _Linearization(M, C, K, E, chans, _residual(terms))
 
+    def _linearize_jets(self, eq, values):
+        """The energies route by second-order forward differentiation (:mod:`mechlti._jets`).
+
+        The same M, C, K and input matrix as :meth:`_linearize_energies`, from one walk
+        over each term of T, V, Δ, Π and the forces at the point, with the coordinates, the
+        rates and the input channels as the variables; the parameters are numbers first.
+        Raises ``_jets.Unsupported`` for an expression it cannot walk.
+        """
+        from . import _jets
+
+        n = self.n_dof
+        p = self._plain
+        s_, v_ = p.coordinates, p.rates
+        chan_syms = {ch.symbol for ch in p.channels.values()}
+        params = {k: v for k, v in values.items() if k not in chan_syms}
+        inputs = {k: v for k, v in values.items() if k in chan_syms}
+        (T, V, D, P), F = self._plain_energies
+        T, V, D, P = (e.xreplace(params) for e in (T, V, D, P))
+        F = [f.xreplace(params) for f in F]
+        phi_sym = [sp.diff(P, v) + fi for v, fi in zip(v_, F, strict=True)]
+        chans = self._channels(sp.Matrix(phi_sym))
+        op = {ch.symbol: inputs.get(ch.symbol, 0) for ch in p.channels.values()}
+        self._check_numeric([T.subs(op), V, D, *[f.subs(op) for f in phi_sym]])
+        if any(e.has(sp.Abs, sp.sign) and (e.free_symbols & set(v_)) for e in (T, D)):
+            raise _not_differentiable()
+        # variables: coordinates, rates, the channels in the forces; other inputs are numbers
+        k = 2 * n + len(chans)
+        var = {sym: (i, float(eq[sym])) for i, sym in enumerate(s_)}
+        var.update({sym: (n + i, 0.0) for i, sym in enumerate(v_)})
+        var.update({ch.symbol: (2 * n + j, float(op[ch.symbol])) for j, ch in enumerate(chans)})
+        fixed = {sym: val for sym, val in op.items() if sym not in var}
+        memo = {}
+
+        def terms(e):
+            e = e.xreplace(fixed) if fixed else e
+            return [_jets.evaluate(a, var, k, memo) for a in sp.Add.make_args(e) if a != 0]
+
+        def total(js):
+            out = _jets.Jet.constant(0.0, k)
+            for j in js:
+                out = out + j
+            return out
+
+        tT, tV, tD, tP = terms(T), terms(V), terms(D), terms(P)
+        tF = [terms(f) for f in F]
+        JT, JV, JD, JP = total(tT), total(tV), total(tD), total(tP)
+        JF = [total(t) for t in tF]
+        S, R, W = slice(0, n), slice(n, 2 * n), slice(2 * n, k)
+        dF_s = np.array([j.g[S] for j in JF]).reshape(n, n)
+        dF_v = np.array([j.g[R] for j in JF]).reshape(n, n)
+        dF_w = np.array([j.g[W] for j in JF]).reshape(n, len(chans))
+        A = JT.h[R, S]  # d a_i / d q_j, a = dT/dv at v = 0
+        M = JT.h[R, R]
+        C = JD.h[R, R] + (A - A.T) - (JP.h[R, R] + dF_v)
+        K = JV.h[S, S] - JT.h[S, S] - (JP.h[R, S] + dF_s)
+        E = JP.h[R, W] + dF_w
+        # the static equations' terms, for the equilibrium check
+        rows = []
+        for i in range(n):
+            row = [j.g[i] for j in tV] + [-j.g[i] for j in tT] + [-j.g[n + i] for j in tP]
+            row += [-j.v for j in tF[i]]
+            rows.append(row or [0.0])
+        return _Linearization(M, C, K, E, chans, _residual(rows))
+
     def linearize(self, equilibrium, parameters=None, *, inputs=None, method: str = "auto",
                   check: bool = True) -> LinearModel:
         r"""Linear model about an equilibrium (Eqs. 1.47 to 1.53).
@@ -1075,7 +1139,12 @@ class LagrangeModel:
                              "time dependence; use method='equations'")
         eq, values = self._at(equilibrium, parameters, inputs)
         if applies and method != "equations":
-            lin = self._linearize_energies(eq, values)
+            from ._jets import Unsupported
+
+            try:
+                lin = self._linearize_jets(eq, values)
+            except Unsupported:
+                lin = self._linearize_energies(eq, values)
         else:
             lin = self._linearize_equations(eq, values)
         M, C, K, E = lin.mass, lin.damping, lin.stiffness, lin.input_matrix
