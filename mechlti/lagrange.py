@@ -678,14 +678,39 @@ class LagrangeModel:
         return out
 
     # -- equations ------------------------------------------------------------------------
+    @cached_property
+    def _successor(self) -> dict:
+        """Plain symbol -> the plain symbol of its time derivative (coordinate -> rate ->
+        acceleration; an input channel -> its next derivative)."""
+        p = self._plain
+        nxt = dict(zip(p.coordinates, p.rates, strict=True))
+        nxt.update(zip(p.rates, p.accelerations, strict=True))
+        for f in self.inputs:
+            for k in range(len(_SUFFIX) - 1):
+                here = p.channels[f.diff(self.t, k) if k else f].symbol
+                nxt[here] = p.channels[f.diff(self.t, k + 1)].symbol
+        return nxt
+
+    def _time_derivative(self, expr):
+        """d/dt of a plain expression by the chain rule over the symbols it holds."""
+        nxt = self._successor
+        out = sp.diff(expr, self.t) if self.t in expr.free_symbols else sp.S.Zero
+        for sym in expr.free_symbols:
+            if sym in nxt:
+                out += sp.diff(expr, sym) * nxt[sym]
+            elif sym in self._plain.back:
+                # an acceleration or a highest derivative: take the route through functions
+                return self._to_plain(sp.diff(self._to_func(expr), self.t))
+        return out
+
     def _inertial(self) -> sp.Matrix:
-        """d/dt dT/dqd - dT/dq, in the plain symbols (the time derivative taken on functions)."""
+        """d/dt dT/dqd - dT/dq, in the plain symbols (the time derivative by the chain rule)."""
         p = self._plain
         T = self._plain_energies[0][0]
         rows = []
         for s, v in zip(p.coordinates, p.rates, strict=True):
             dTdv = sp.diff(T, v)
-            ddt = self._to_plain(sp.diff(self._to_func(dTdv), self.t)) if dTdv != 0 else 0
+            ddt = self._time_derivative(dTdv) if dTdv != 0 else 0
             rows.append(ddt - sp.diff(T, s))
         return sp.Matrix(rows)
 
