@@ -12,6 +12,7 @@ step and ramp responses of :mod:`mechlti.sdof` (times the input amplitude).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Literal, get_args
 
@@ -89,11 +90,27 @@ def magnification_factor(frequency_ratio, damping_ratio):
     # (1 - r^2)^2 + zeta^2 (4 r^2): the r-only factors first, then one pass over the
     # broadcast result, in place (a sweep over many zeta and r costs four array passes)
     one_minus = (1.0 - r0) * (1.0 + r0)
-    out = np.asarray(np.multiply(z0 * z0, 4.0 * r0 * r0))
-    out += one_minus * one_minus
+    z2, r4, om2 = z0 * z0, 4.0 * r0 * r0, one_minus * one_minus
+    shape = np.broadcast_shapes(z2.shape, r4.shape)
     with np.errstate(divide="ignore"):
-        np.sqrt(out, out=out)
-        np.divide(1.0, out, out=out)  # Eq. 2.160
+        if len(shape) == 0 or math.prod(shape) <= 65536:
+            out = np.asarray(np.multiply(z2, r4))
+            out += om2
+            np.sqrt(out, out=out)
+            np.divide(1.0, out, out=out)  # Eq. 2.160
+            return _v.finish(out, r0, z0)
+        # a large sweep: the four passes on chunks of rows that stay in cache, so that the
+        # output is written to memory once
+        a, b, c = np.broadcast_arrays(z2, r4, om2)
+        out = np.empty(shape)
+        rows = max(1, 32768 // max(1, math.prod(shape[1:])))
+        tmp = np.empty((rows,) + shape[1:])
+        for i in range(0, shape[0], rows):
+            t = tmp[:min(rows, shape[0] - i)]
+            np.multiply(a[i:i + rows], b[i:i + rows], out=t)
+            t += c[i:i + rows]
+            np.sqrt(t, out=t)
+            np.divide(1.0, t, out=out[i:i + rows])  # Eq. 2.160
     return _v.finish(out, r0, z0)
 
 

@@ -350,3 +350,16 @@ def test_bad_input():
         harmonic.sine_response(1.0, 0.1, 1.0, 1.0, part="all")
     with pytest.raises(ValueError, match=r"wavelength must be finite and > 0; got -2.0"):
         harmonic.bump_response(1.0, 0.1, 1.0, -2.0, 1.0)
+
+
+def test_large_sweeps_equal_small_ones_exactly():
+    # a sweep above 65,536 points runs in cache-sized chunks: the same operations in the
+    # same order, so the same bits
+    z = np.linspace(0.0, 2.0, 301)[:, None]
+    r = np.logspace(-2, 2, 401)[None, :]
+    big = harmonic.magnification_factor(r, z)
+    rows = np.vstack([harmonic.magnification_factor(r, z[i:i + 1]) for i in range(z.shape[0])])
+    np.testing.assert_array_equal(big, rows)
+    flat = harmonic.magnification_factor(np.logspace(-2, 2, 70001), 0.05)
+    np.testing.assert_array_equal(flat[:100], harmonic.magnification_factor(
+        np.logspace(-2, 2, 70001)[:100], 0.05))
