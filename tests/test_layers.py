@@ -1,6 +1,6 @@
 """The modules form layers, and no module imports one from a higher layer.
 
-validation -> closed forms and damping -> harmonic -> systems -> applications ->
+validation -> closed forms and damping -> harmonic and modal -> systems -> applications ->
 identification -> plotting -> tour and CLI. Imports inside functions count too: a lazy
 import is still a dependency.
 """
@@ -13,9 +13,9 @@ import pytest
 from conftest import REPO
 
 LAYERS = [
-    {"_validation", "_constants", "_result"},
+    {"_validation", "_constants", "_result", "_jets"},
     {"sdof", "damping", "elements"},
-    {"harmonic", "first_order"},
+    {"harmonic", "first_order", "modal"},
     {"systems"},
     {"instruments", "periodic", "coulomb", "discrete", "lagrange", "models"},
     {"identify", "records"},
