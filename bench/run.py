@@ -320,7 +320,7 @@ def case_simulate_400(mode: str) -> list[Comparison]:
 def case_simulate_dense_400(mode: str) -> list[Comparison]:
     """The dense (lifted) route on a non-classically damped 200-dof chain, 10,000 steps."""
     n, N = {"full": (200, 10_000), "quick": (200, 10_000), "smoke": (10, 500)}[mode]
-    return _simulate_cases("simulate_dense_400", n, N, mode, "dense", 5.0, {"lsim": 10.0})
+    return _simulate_cases("simulate_dense_400", n, N, mode, "dense", 5.0, {})
 
 
 @case
