@@ -19,6 +19,9 @@ periodic
     Fourier series and the periodic response (Section 2.8).
 coulomb
     Mass and spring with Coulomb friction (Section 2.9).
+shock
+    Shock pulses and their exact responses, shock response spectra, PSD specifications and
+    random response.
 modal
     Normal and complex modes of n-dof systems, damping models, FRF matrices, modal
     superposition.
@@ -56,7 +59,9 @@ from . import (
     periodic,
     records,
     sdof,
+    shock,
 )
+from ._warnings import MechltiWarning
 from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __version__ = "0.1.0"
@@ -77,5 +82,7 @@ __all__ = [
     "coulomb",
     "identify",
     "records",
+    "shock",
+    "MechltiWarning",
     "__version__",
 ]

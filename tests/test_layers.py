@@ -13,11 +13,11 @@ import pytest
 from conftest import REPO
 
 LAYERS = [
-    {"_validation", "_constants", "_result", "_jets"},
+    {"_validation", "_constants", "_result", "_jets", "_warnings"},
     {"sdof", "damping", "elements"},
     {"harmonic", "first_order", "modal"},
     {"systems"},
-    {"instruments", "periodic", "coulomb", "discrete", "lagrange", "models"},
+    {"instruments", "periodic", "coulomb", "discrete", "lagrange", "models", "shock"},
     {"identify", "records"},
     {"plotting"},
     {"tour", "cli", "__main__", "__init__"},
