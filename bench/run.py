@@ -459,6 +459,74 @@ def case_modal_simulate(mode: str) -> list[Comparison]:
 
 
 # ---------------------------------------------------------------------------------------
+# shock and random vibration
+# ---------------------------------------------------------------------------------------
+
+
+@case
+def case_srs(mode: str) -> list[Comparison]:
+    """Shock response spectrum: 200 natural frequencies over a long record, against
+    pyyeti.srs.srs on the same record and method (ramp-invariant filter, no resampling)."""
+    from pyyeti import srs
+
+    from mechlti import shock
+
+    n, nf = {"full": (10**6, 200), "quick": (10**5, 200), "smoke": (2_000, 5)}[mode]
+    sr = 20_000.0
+    rng = np.random.default_rng(4)
+    t = np.arange(n) / sr
+    a = rng.standard_normal(n) * 9.81
+    freq = np.logspace(0.5, np.log10(2000.0), nf)
+    zeta = 0.05
+
+    def theirs():
+        return srs.srs(a, sr, freq, 1 / (2 * zeta), ic="zero", stype="absacce", peak="abs",
+                       rolloff="none", time="primary", parallel="no")
+
+    tm = interleaved({"mechlti": lambda: shock.shock_response_spectrum(t, a, freq, zeta),
+                      "pyyeti": theirs}, _rounds(mode, 5, 3))
+    ours = shock.shock_response_spectrum(t, a, freq, zeta).primary
+    rel = float(np.max(np.abs(ours - theirs()) / theirs()))
+    return [Comparison("srs_pyyeti", tm["mechlti"], tm["pyyeti"],
+                       "pyyeti.srs.srs (absolute acceleration, primary, no roll-off)", rel,
+                       1.0, [f"{nf} frequencies, {n:,} samples; mechlti also computes the "
+                             "exact residual spectrum in the same call"])]
+
+
+@case
+def case_random_rms(mode: str) -> list[Comparison]:
+    """rms response of an n-dof chain to a PSD specification: quadrature against the FRF
+    against a trapezoid of |H|^2 S on a fine grid."""
+    from mechlti import MultiDofSystem, modal, shock
+
+    n = {"full": 20, "quick": 20, "smoke": 4}[mode]
+    s0 = spring_chain(n)
+    s = MultiDofSystem(s0.mass, modal.modal_damping(s0.mass, s0.stiffness, 0.02), s0.stiffness,
+                       s0.input_matrix)
+    spec = shock.PSDSpec.from_slopes([2.0, 8.0, 30.0, 80.0], [3.0, 0.0, -3.0], (8.0, 1.0))
+
+    def ours():
+        return shock.random_response(s, spec, output="displacement", excitation="force",
+                                     dof=0).rms
+
+    def trapezoid(points=200_001):
+        f = np.linspace(2.0, 80.0, points)
+        H = s.frf(2 * np.pi * f, dofs=[0], inputs=[0])[:, 0, 0]
+        return float(np.sqrt(np.trapezoid(np.abs(H) ** 2 * spec(f), f)))
+
+    tm = interleaved({"mechlti": ours, "trapezoid": trapezoid}, _rounds(mode, 5, 3))
+    exact = ours()
+    fine = trapezoid(2_000_001) if mode != "smoke" else trapezoid()
+    rel = abs(trapezoid() - exact) / exact
+    return [Comparison("random_rms_trapezoid", tm["mechlti"], tm["trapezoid"],
+                       "numpy.trapezoid of |H|² S on 200,001 points", rel, None,
+                       [f"{n}-dof chain, force at the tip, tip displacement; the trapezoid "
+                        f"errs by {rel:.1e} (relative) on 200,001 points and by "
+                        f"{abs(fine - exact) / exact:.1e} on 2,000,001; the quadrature's own "
+                        "estimate is below 1e-12"])]
+
+
+# ---------------------------------------------------------------------------------------
 # identification
 # ---------------------------------------------------------------------------------------
 

@@ -342,25 +342,6 @@ def _uniform_record(t, x):
     return t, x, float(dt)
 
 
-def _ramp_invariant(wn, zeta, h, C, D):
-    """(b, a) of the exact response at the samples to a linearly interpolated input.
-
-    With x_(k+1) = Phi x_k + (Gamma - Lambda/h) f_k + (Lambda/h) f_(k+1) (Gamma, Lambda the
-    states of the unit step and ramp responses at h), y = C x + D f has the transfer
-    function C adj(zI - Phi) ((Gamma - Lambda/h) + (Lambda/h) z) / det(zI - Phi) + D.
-    """
-    phi = sdof.transition_matrix(wn, zeta, h)
-    js, ji, jr = (float(f(wn, zeta, h)) for f in (sdof.step_response, sdof.impulse_response,
-                                                   sdof.ramp_response))
-    gamma = np.array([js, ji])
-    lam = np.array([jr, js]) / h
-    p = gamma - lam
-    adj0 = np.array([[-phi[1, 1], phi[0, 1]], [phi[1, 0], -phi[0, 0]]])
-    a = np.array([1.0, -(phi[0, 0] + phi[1, 1]), phi[0, 0] * phi[1, 1] - phi[0, 1] * phi[1, 0]])
-    b = np.array([C @ lam, C @ (p + adj0 @ lam), C @ (adj0 @ p)]) + D * a
-    return b, a
-
-
 def _free_peak(wn, zeta, x0, v0, C):
     """Largest |C [x(t), x'(t)]| over t >= 0 of a free decay from (x0, v0), exactly.
 
@@ -433,9 +414,10 @@ def shock_response_spectrum(t, acceleration, frequencies, damping_ratio=0.05, *,
     The oscillator is at rest one sampling interval before the first sample, and the input
     rises linearly from zero over that interval; after the last sample it falls linearly to
     zero over one interval (the convention of padding a record with zeros, as pyyeti's
-    ``srs`` does), and the residual response is the free decay from the state reached then. Frequencies above a tenth of
-    the sampling rate are computed exactly for the interpolated record, which is not the
-    physical signal between samples: a warning says so above the Nyquist frequency.
+    ``srs`` does), and the residual response is the free decay from the state reached then.
+    Frequencies above a tenth of the sampling rate are computed exactly for the
+    interpolated record, which is not the physical signal between samples: a warning says
+    so above the Nyquist frequency.
 
     Examples
     --------
@@ -472,22 +454,41 @@ def shock_response_spectrum(t, acceleration, frequencies, damping_ratio=0.05, *,
                       f"(up to {float(f.max()):.6g} Hz): their spectrum is that of the "
                       "linear interpolation between samples", MechltiWarning, stacklevel=2)
     drive = -a  # z'' + 2 zeta wn z' + wn^2 z = -a
+    wn = _TWO_PI * f
+    phi = np.asarray(sdof.transition_matrix(wn, z, h)).reshape(f.size, 2, 2)
+    js, ji, jr = (np.asarray(g(wn, z, h)).reshape(f.size) for g in (
+        sdof.step_response, sdof.impulse_response, sdof.ramp_response))
+    Cs = {"acceleration": np.stack([-wn * wn, -2.0 * z * wn], axis=1),
+          "displacement": np.stack([np.ones_like(wn), np.zeros_like(wn)], axis=1),
+          "pseudo_velocity": np.stack([wn, np.zeros_like(wn)], axis=1)}[output]
+    # every filter's coefficients at once. With x_(k+1) = Phi x_k + (Gamma - Lambda/h) f_k
+    # + (Lambda/h) f_(k+1) (Gamma, Lambda the states of the unit step and ramp responses at
+    # h), y = C x has the transfer function C adj(zI - Phi) (p + (Lambda/h) z) / det(zI - Phi),
+    # p = Gamma - Lambda/h, adj(zI - Phi) = z 1 + adj0
+    lam = np.stack([jr, js], axis=1) / h  # (nf, 2)
+    p = np.stack([js, ji], axis=1) - lam
+    adj0 = np.stack([np.stack([-phi[:, 1, 1], phi[:, 0, 1]], axis=1),
+                     np.stack([phi[:, 1, 0], -phi[:, 0, 0]], axis=1)], axis=1)
+    den = np.stack([np.ones(f.size), -(phi[:, 0, 0] + phi[:, 1, 1]),
+                    phi[:, 0, 0] * phi[:, 1, 1] - phi[:, 0, 1] * phi[:, 1, 0]], axis=1)
+    num = np.stack([np.einsum("fi,fi->f", Cs, lam),
+                    np.einsum("fi,fi->f", Cs, p + np.einsum("fij,fj->fi", adj0, lam)),
+                    np.einsum("fi,fi->f", Cs, np.einsum("fij,fj->fi", adj0, p))], axis=1)
     primary = np.empty(f.size)
+    zfs = np.empty((f.size, 2))
+    zi = np.zeros(2)
+    for i in range(f.size):  # one C-level filter pass per oscillator
+        y, zfs[i] = signal.lfilter(num[i], den[i], drive, zi=zi)
+        primary[i] = max(float(y.max()), -float(y.min()))
+    # after the record the input falls to zero over one interval and stays there; with a
+    # zero input the filter's final conditions give the next two outputs, y_N = zf_0 and
+    # y_(N+1) = -a_1 y_N + zf_1, and y_(N+1) = C Phi x_N fixes the state x_N
     residual = np.empty(f.size)
-    for i, fi in enumerate(f):
-        wn = _TWO_PI * float(fi)
-        C = {"acceleration": np.array([-wn * wn, -2.0 * z * wn]),
-             "displacement": np.array([1.0, 0.0]),
-             "pseudo_velocity": np.array([wn, 0.0])}[output]
-        b, den = _ramp_invariant(wn, z, h, C, 0.0)
-        y, zf = signal.lfilter(b, den, drive, zi=np.zeros(2))
-        primary[i] = float(np.max(np.abs(y)))
-        # after the record the input falls to zero over one interval and stays there: the
-        # two outputs that follow fix the state x_N, since y_(N+1) = C Phi x_N
-        tail, _ = signal.lfilter(b, den, [0.0, 0.0], zi=zf)
-        phi = sdof.transition_matrix(wn, z, h)
-        state = np.linalg.solve(np.vstack([C, C @ phi]), tail)
-        residual[i] = _free_peak(wn, z, float(state[0]), float(state[1]), C)
+    for i in range(f.size):
+        yN = zfs[i, 0]
+        tail = np.array([yN, -den[i, 1] * yN + zfs[i, 1]])
+        state = np.linalg.solve(np.vstack([Cs[i], Cs[i] @ phi[i]]), tail)
+        residual[i] = _free_peak(float(wn[i]), z, float(state[0]), float(state[1]), Cs[i])
     return ShockSpectrum(f, primary, residual, np.maximum(primary, residual), output, z)
 
 
@@ -713,14 +714,21 @@ def random_response(system, spec: PSDSpec, *, output: Output = "acceleration",
         n = system.n_dof
         if isinstance(dof, bool) or not isinstance(dof, (int, np.integer)) or not 0 <= dof < n:
             raise ValueError(f"dof must be an index in [0, {n}); got {dof!r}")
-        kind = {"displacement": "receptance", "velocity": "mobility",
-                "acceleration": "accelerance"}[output]
-        wns = [w for w, kd in zip(system.modes().natural_frequencies, system.modes().kinds,
-                                  strict=True) if kd == "elastic"]
+        E = system.input_matrix
+        if isinstance(input_index, bool) or not isinstance(input_index, (int, np.integer)) or \
+                not 0 <= input_index < E.shape[1]:
+            raise ValueError(f"input_index must be an input column in [0, {E.shape[1]}); got "
+                             f"{input_index!r}")
+        power = {"displacement": 0, "velocity": 1, "acceleration": 2}[output]
+        modes = system.modes()
+        wns = [w for w, kd in zip(modes.natural_frequencies, modes.kinds, strict=True)
+               if kd == "elastic"]
+        Mm, Cm, Km = system.mass, system.damping + system.gyroscopic, system.stiffness
+        e = E[:, input_index]
 
-        def gain(w):
-            return complex(system.frf([w], kind=kind, dofs=[dof], inputs=[input_index],
-                                      method="direct")[0, 0, 0])
+        def gain(w):  # the direct solve of the dynamic stiffness (as MultiDofSystem.frf)
+            x = np.linalg.solve(Km - w * w * Mm + 1j * w * Cm, e)[dof]
+            return complex(x * (1j * w) ** power)
     else:
         raise TypeError(f"system must be a SecondOrderSystem or MultiDofSystem; got "
                         f"{type(system).__name__}")

@@ -26,6 +26,9 @@ def test_case_runs_and_agrees(name):
     results = BENCH.CASES[name]("smoke")
     assert results and all(r.name.startswith(name + "_") for r in results)
     for r in results:
+        if r.name == "random_rms_trapezoid":  # the trapezoid's error, not an agreement
+            assert r.max_difference < 1e-3
+            continue
         assert r.max_difference < 1e-9, (r.name, r.max_difference)
         assert r.mechlti.median > 0 and r.baseline.median > 0
         assert r.mechlti.rounds >= 1 and r.mechlti.q1 <= r.mechlti.median <= r.mechlti.q3
