@@ -406,19 +406,25 @@ def _modal_plan(A, B):
     if np.any(A[:n, :n]) or not np.array_equal(A[:n, n:], np.eye(n)) or np.any(B[:n]):
         return None
     Kt, Ct = -A[n:, :n], -A[n:, n:]
-    lam, Psi = linalg.eig(Kt)
-    if np.any(np.abs(lam.imag) > 1e-10 * np.abs(lam)) or np.any(np.abs(Psi.imag) > 1e-10):
-        return None
-    lam, Psi = lam.real, Psi.real
-    if np.any(lam <= 0):
-        return None  # rigid-body or unstable modes: the dense recursion
-    try:
-        Pinv = np.linalg.solve(Psi, np.eye(n))
-    except np.linalg.LinAlgError:
-        return None
-    scale = max(float(np.max(np.abs(Kt))), np.finfo(float).tiny)
-    if np.max(np.abs((Psi * lam) @ Pinv - Kt)) > 1e-11 * scale:
-        return None
+    scale_k = max(float(np.max(np.abs(Kt))), np.finfo(float).tiny)
+    if np.max(np.abs(Kt - Kt.T)) <= 1e-14 * scale_k:  # M a multiple of 1: symmetric K~
+        lam, Psi = linalg.eigh(0.5 * (Kt + Kt.T))  # orthonormal: Psi^-1 = Psi^T
+        Pinv = Psi.T
+        if np.any(lam <= 0):
+            return None  # rigid-body or unstable modes: the dense recursion
+    else:
+        lam, Psi = linalg.eig(Kt)
+        if np.any(np.abs(lam.imag) > 1e-10 * np.abs(lam)) or np.any(np.abs(Psi.imag) > 1e-10):
+            return None
+        lam, Psi = lam.real, Psi.real
+        if np.any(lam <= 0):
+            return None
+        try:
+            Pinv = np.linalg.solve(Psi, np.eye(n))
+        except np.linalg.LinAlgError:
+            return None
+        if np.max(np.abs((Psi * lam) @ Pinv - Kt)) > 1e-11 * scale_k:
+            return None  # eigenvectors too ill-conditioned to trust
     Cm = Pinv @ Ct @ Psi
     c = np.diag(Cm).copy()
     off = np.abs(Cm - np.diag(c))
