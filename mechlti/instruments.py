@@ -45,6 +45,9 @@ __all__ = [
     "design_seismograph",
     "design_velocity_meter",
     "design_isolator",
+    "design_isolator_for",
+    "EnvironmentIsolatorDesign",
+    "DesignCheck",
 ]
 
 
@@ -409,6 +412,60 @@ class VelocityMeter(_Instrument):
 
 
 @dataclass(frozen=True, eq=False)
+class DesignCheck(Result):
+    """A design checked against a shock or a random environment.
+
+    Attributes
+    ----------
+    quantity : str
+        What was checked, e.g. ``"peak relative displacement"``.
+    value : float
+        Its value under the environment [SI unit of the quantity]
+    limit : float
+        The limit it is held to [SI unit of the quantity]
+    passes : bool
+        ``value <= limit``.
+    margin : float
+        ``limit / value`` (> 1 passes) [-]
+    method : str
+        How the value was obtained.
+    """
+
+    quantity: str
+    value: float
+    limit: float
+    passes: bool
+    margin: float
+    method: str
+
+
+def _check(quantity, value, limit, method) -> DesignCheck:
+    lim = _v.scalar(limit, "limit", _v.positive)
+    return DesignCheck(quantity, float(value), lim, bool(value <= lim),
+                       lim / value if value > 0 else math.inf, method)
+
+
+def _environment_response(wn, zeta, environment, output, duration):
+    """(value, method) of a base-excited oscillator's response to a pulse (its exact peak)
+    or a PSD specification (rms, or the expected peak over ``duration``)."""
+    from . import shock
+
+    if isinstance(environment, shock.Pulse):
+        return (environment.peak_response(wn, zeta, output=output, excitation="base"),
+                f"exact peak under {environment!r}")
+    if isinstance(environment, shock.PSDSpec):
+        sys = SecondOrderSystem(1.0, 2.0 * zeta * wn, wn * wn)
+        r = shock.random_response(sys, environment, output=output, excitation="base")
+        if duration is None:
+            return r.rms, "rms under the PSD specification"
+        k = float(shock.peak_factor(r.zero_crossing_rate, duration))
+        return k * r.rms, (f"expected peak over {duration:g} s: peak factor {k:.4g} (Davenport) "
+                           f"x rms {r.rms:.4g}")
+    raise TypeError(f"environment must be a mechlti.shock pulse or PSDSpec; got "
+                    f"{type(environment).__name__}")
+
+
+@dataclass(frozen=True, eq=False)
 class InstrumentDesign(Result):
     """An instrument designed to a specification (SI units, frequencies in rad/s).
 
@@ -432,6 +489,31 @@ class InstrumentDesign(Result):
     _units = {"natural_frequency": "rad/s", "phase_error": "rad", "worst_phase_error": "rad",
               "mass": "kg", "stiffness": "N/m", "damping": "N s/m"}
     _labels = {"band": "usable band"}
+
+    def check(self, environment, stroke, *, duration=None) -> DesignCheck:
+        """Hold the seismic mass's travel within a stroke limit under a shock or a PSD.
+
+        Parameters
+        ----------
+        environment : Pulse or PSDSpec
+            A base-acceleration pulse (:mod:`mechlti.shock`) or PSD specification.
+        stroke : float
+            Largest admissible relative displacement of the seismic mass, > 0 [m]
+        duration : float, optional
+            For a PSD: the exposure, to check the expected peak (Davenport) instead of the
+            rms [s]
+
+        Returns
+        -------
+        DesignCheck
+        """
+        value, how = _environment_response(self.natural_frequency, self.damping_ratio,
+                                           environment, "displacement", duration)
+        from .shock import PSDSpec
+
+        random_rms = isinstance(environment, PSDSpec) and duration is None
+        quantity = "rms relative displacement" if random_rms else "peak relative displacement"
+        return _check(quantity, value, stroke, how)
 
     @property
     def instrument(self):
@@ -678,6 +760,27 @@ class IsolatorDesign(Result):
         """The isolated mass as a :class:`mechlti.SecondOrderSystem`."""
         return SecondOrderSystem(self.mass, self.damping, self.stiffness)
 
+    def check(self, environment, limit, *, duration=None) -> DesignCheck:
+        """The acceleration the mount transmits to the mass under a shock or a PSD.
+
+        Parameters
+        ----------
+        environment : Pulse or PSDSpec
+            A base-acceleration pulse (:mod:`mechlti.shock`) or PSD specification.
+        limit : float
+            Largest admissible absolute acceleration of the mass (peak for a pulse, rms
+            for a PSD unless ``duration`` is given), > 0 [m/s²]
+        duration : float, optional
+            For a PSD: the exposure, to check the expected peak instead of the rms [s]
+
+        Returns
+        -------
+        DesignCheck
+        """
+        value, how = _environment_response(self.natural_frequency, self.damping_ratio,
+                                           environment, "acceleration", duration)
+        return _check("transmitted acceleration", value, limit, how)
+
 
 def design_isolator(excitation_frequency, max_transmissibility, mass, *,
                     damping_ratio=0.1) -> IsolatorDesign:
@@ -736,3 +839,117 @@ def design_isolator(excitation_frequency, max_transmissibility, mass, *,
         transmissibility=float(harmonic.transmissibility(r, z)),
         resonant_transmissibility=peak,
     )
+
+
+@dataclass(frozen=True, eq=False)
+class EnvironmentIsolatorDesign(Result):
+    """An isolator designed against a shock or a random environment (SI units).
+
+    ``transmitted`` is the absolute acceleration of the mass (the exact peak for a pulse,
+    the rms for a PSD), ``travel`` the relative displacement (likewise) that the mount
+    must allow.
+    """
+
+    environment: str
+    limit: float
+    mass: float
+    damping_ratio: float
+    natural_frequency: float
+    stiffness: float
+    damping: float
+    static_deflection: float
+    transmitted: float
+    travel: float
+
+    _units = {"limit": "m/s²", "mass": "kg", "natural_frequency": "rad/s", "stiffness": "N/m",
+              "damping": "N s/m", "static_deflection": "m", "transmitted": "m/s²",
+              "travel": "m"}
+
+    def system(self):
+        """The isolated mass as a :class:`mechlti.SecondOrderSystem`."""
+        return SecondOrderSystem(self.mass, self.damping, self.stiffness)
+
+
+def design_isolator_for(environment, limit, mass, *, damping_ratio=0.1,
+                        samples: int = 48) -> EnvironmentIsolatorDesign:
+    r"""The stiffest mount that keeps the transmitted acceleration within a limit under a
+    shock pulse or a random (PSD) base acceleration.
+
+    Parameters
+    ----------
+    environment : Pulse or PSDSpec
+        The base acceleration: a pulse of :mod:`mechlti.shock` (the limit holds the exact
+        peak) or a PSD specification (the limit holds the rms).
+    limit : float
+        Largest admissible absolute acceleration of the mass, > 0 and below the input's own
+        level (its peak, or its rms) [m/s²]
+    mass : float
+        Isolated mass, > 0 [kg]
+    damping_ratio : float, optional
+        Damping ratio of the mount, in (0, 1) [-]
+    samples : int, optional
+        Natural frequencies tried on a logarithmic grid before the bracketed refinement [-]
+
+    Returns
+    -------
+    EnvironmentIsolatorDesign
+
+    Notes
+    -----
+    The transmitted acceleration is not monotonic in the mount's natural frequency when
+    the input's spectrum has structure (a resonance inside a PSD's band transmits more
+    than a stiffer mount above it), so the search scans a logarithmic grid of natural
+    frequencies from stiff (above the input's content) to soft, takes the stiffest grid
+    point that meets the limit, and refines between it and the stiffer neighbour by
+    Brent's method. :func:`design_isolator` designs against a harmonic input.
+    """
+    from scipy import optimize
+
+    from . import shock
+
+    lim = _v.scalar(limit, "limit", _v.positive)
+    m = _v.scalar(mass, "mass", _v.positive)
+    z = _v.scalar(damping_ratio, "damping_ratio", _v.positive)
+    if not z < 1:
+        raise ValueError(f"damping_ratio must be in (0, 1); got {z!r}")
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 4:
+        raise ValueError(f"samples must be a whole number >= 4; got {samples!r}")
+    if isinstance(environment, shock.Pulse):
+        level = abs(environment.amplitude)
+        d = environment.duration
+        hi, lo = 2 * math.pi * 20.0 / d, 2 * math.pi * 0.01 / d
+        kind = f"{environment!r}, peak"
+    elif isinstance(environment, shock.PSDSpec):
+        level = environment.rms
+        hi = 2 * math.pi * 4.0 * float(environment.frequencies[-1])
+        lo = 2 * math.pi * 0.01 * float(environment.frequencies[0])
+        kind = f"{environment!r}, rms"
+    else:
+        raise TypeError(f"environment must be a mechlti.shock pulse or PSDSpec; got "
+                        f"{type(environment).__name__}")
+    if lim >= level:
+        raise ValueError(f"limit must be below the input's own level {level:.6g} m/s² (a rigid "
+                         f"mount already meets {lim!r})")
+
+    def transmitted(wn):
+        return _environment_response(wn, z, environment, "acceleration", None)[0]
+
+    grid = np.geomspace(hi, lo, int(samples))
+    values = [transmitted(w) for w in grid]
+    ok = [i for i, v in enumerate(values) if v <= lim]
+    if not ok:
+        raise ValueError(f"no mount with natural frequency down to {lo:.4g} rad/s and damping "
+                         f"ratio {z!r} keeps the transmitted acceleration below {lim!r} m/s² "
+                         f"(the softest tried transmits {values[-1]:.4g})")
+    i = ok[0]
+    wn = float(grid[i])
+    if i > 0:
+        wn = optimize.brentq(lambda w: transmitted(w) - lim, grid[i], grid[i - 1],
+                             xtol=1e-12, rtol=1e-10)
+    mount = SecondOrderSystem.from_natural_frequency(wn, z, m)
+    travel = _environment_response(wn, z, environment, "displacement", None)[0]
+    return EnvironmentIsolatorDesign(
+        environment=kind, limit=lim, mass=m, damping_ratio=z, natural_frequency=wn,
+        stiffness=mount.stiffness, damping=mount.damping, static_deflection=G / (wn * wn),
+        transmitted=transmitted(wn), travel=travel)
+

@@ -182,6 +182,62 @@ class Pulse:
         return _v.finish(out, t0)
 
 
+    def peak_response(self, natural_frequency, damping_ratio, *,
+                      output: Output = "displacement",
+                      excitation: Literal["base", "force"] = "base") -> float:
+        """Largest magnitude of :meth:`response` over all t >= 0.
+
+        Parameters
+        ----------
+        natural_frequency : float
+            Undamped natural frequency, > 0 [rad/s]
+        damping_ratio : float
+            Damping ratio, >= 0 [-]
+        output : {"displacement", "velocity", "acceleration", "pseudo_velocity"}, optional
+            As in :meth:`response`.
+        excitation : {"base", "force"}, optional
+            As in :meth:`response`.
+
+        Returns
+        -------
+        float
+            During the pulse: the largest sample of the closed form on a grid of at least
+            64 points per natural period and per pulse, refined by a bounded scalar search;
+            after it: the exact largest magnitude of the free decay from the state at the
+            pulse's end (:func:`_free_peak`) [m, m/s or m/s²]
+        """
+        from scipy import optimize
+
+        output = _check_output(output)
+        wn = _v.scalar(natural_frequency, "natural_frequency", _v.positive)
+        z = _v.scalar(damping_ratio, "damping_ratio", _v.nonnegative)
+        d = self._d
+        n = int(min(200_000, max(256, 64 * d * wn / _TWO_PI + 64)))
+        grid = np.linspace(0.0, d, n)
+
+        def mag(s):
+            return abs(float(self.response(wn, z, s, output=output, excitation=excitation)))
+
+        y = np.abs(np.asarray(self.response(wn, z, grid, output=output, excitation=excitation)))
+        k = int(np.argmax(y))
+        lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n - 1)]
+        best = float(y[k])
+        if hi > lo:
+            sol = optimize.minimize_scalar(lambda s: -mag(s), bounds=(lo, hi), method="bounded",
+                                           options={"xatol": 1e-12 * max(d, 1.0)})
+            best = max(best, -float(sol.fun))
+        # after the pulse: a free decay from the state at t = d
+        xd = float(self.response(wn, z, d, output="displacement", excitation=excitation))
+        vd = float(self.response(wn, z, d, output="velocity", excitation=excitation))
+        C = {"displacement": np.array([1.0, 0.0]), "velocity": np.array([0.0, 1.0]),
+             "pseudo_velocity": np.array([wn, 0.0]),
+             "acceleration": np.array([-wn * wn, -2.0 * z * wn])}[output]
+        if z == 0.0:  # undamped: the free vibration's amplitude
+            amp = math.hypot(C[0] * xd + C[1] * vd, (C[0] * vd - C[1] * wn * wn * xd) / wn)
+            return max(best, amp)
+        return max(best, _free_peak(wn, z, xd, vd, C))
+
+
 class Rectangular(Pulse):
     """:math:`A` on [0, d]: :math:`A[u(t) - u(t-d)]`."""
 

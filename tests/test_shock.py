@@ -283,3 +283,65 @@ def test_psd_bad_input():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         shock.random_response(SecondOrderSystem(1, 1, 1e4), SPEC)  # no warning on good input
+
+
+# ---------------------------------------------------------------------------------------
+# design checks and isolators against shock and random environments
+# ---------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.1, 1.3])
+@pytest.mark.parametrize("output", ["displacement", "acceleration"])
+def test_peak_response_against_a_dense_evaluation(zeta, output):
+    pulse = shock.HalfSine(490.5, 0.011)
+    for wn in (2 * np.pi * 20.0, 2 * np.pi * 90.0):
+        peak = pulse.peak_response(wn, zeta, output=output)
+        t = np.linspace(0.0, 0.011 + 30.0 / wn, 400_001)
+        dense = np.abs(pulse.response(wn, zeta, t, output=output)).max()
+        assert peak >= dense * (1 - 1e-12) and peak == pytest.approx(dense, rel=1e-7)
+
+
+def test_isolator_designed_against_a_shock_meets_its_limit():
+    from mechlti import instruments
+
+    pulse = shock.HalfSine(9.81 * 50, 0.011)
+    d = instruments.design_isolator_for(pulse, 9.81 * 10, 20.0, damping_ratio=0.1)
+    w = d.natural_frequency
+    t = np.linspace(0.0, 0.011 + 30.0 / w, 400_001)
+    peak = np.abs(pulse.response(w, 0.1, t, output="acceleration")).max()
+    assert peak == pytest.approx(9.81 * 10, rel=1e-7)
+    # a slightly stiffer mount transmits more: the design is the stiffest that passes
+    assert pulse.peak_response(1.01 * w, 0.1, output="acceleration") > 9.81 * 10
+    assert d.stiffness == pytest.approx(20.0 * w * w, rel=1e-14)
+    check = instruments.IsolatorDesign(1.0, 0.1, 20.0, 0.1, w, d.stiffness, d.damping, 0.0, 1.0,
+                                       0.1, 1.0).check(pulse, 9.81 * 10 * 1.001)
+    assert check.passes and check.margin == pytest.approx(1.001, rel=1e-6)
+
+
+def test_isolator_designed_against_a_psd_meets_its_rms():
+    from mechlti import instruments
+
+    d = instruments.design_isolator_for(SPEC, 9.81, 5.0, damping_ratio=0.05)
+    s = SecondOrderSystem.from_natural_frequency(d.natural_frequency, 0.05, mass=5.0)
+    assert shock.random_response(s, SPEC).rms == pytest.approx(9.81, rel=1e-8)
+    assert d.travel == pytest.approx(shock.random_response(s, SPEC, output="displacement").rms,
+                                     rel=1e-10)
+    with pytest.raises(ValueError, match=r"limit must be below the input's own level"):
+        instruments.design_isolator_for(SPEC, 2 * SPEC.rms, 5.0)
+    with pytest.raises(TypeError, match=r"environment must be a mechlti.shock pulse or PSDSpec"):
+        instruments.design_isolator_for(100.0, 1.0, 5.0)
+
+
+def test_accelerometer_design_checked_against_shock_and_random():
+    from mechlti import instruments
+
+    acc = instruments.design_accelerometer(2 * np.pi * 1000, 0.02, mass=0.005)
+    pulse = shock.HalfSine(9.81 * 50, 0.011)
+    c = acc.check(pulse, 1e-4)
+    # the 11 ms pulse is quasi-static for a 1.4 kHz sensor: z ~ a / wn^2
+    assert c.value == pytest.approx(9.81 * 50 / acc.natural_frequency**2, rel=0.02)
+    assert c.passes and c.quantity == "peak relative displacement"
+    r = acc.check(SPEC, 1e-5)
+    assert r.quantity == "rms relative displacement" and r.passes
+    p = acc.check(SPEC, 1e-5, duration=60.0)
+    assert p.value > r.value and "Davenport" in p.method
