@@ -48,6 +48,12 @@ EXPECTED = {
     "plot_shear_building_modes.py": (r"first natural frequency ([\d.]+) Hz \(analytic ([\d.]+) "
                                      r"Hz\)(?:.|\n)*% of ([\d.]+) kg(?:.|\n)*direct solve: "
                                      r"([\d.e+-]+)", (2.0259, 2.0259, 10000.0, 0.0), 5e-5),
+    # the design's own limit, and the SRS at its frequency equal to it (Q = 5 both)
+    "plot_shock_isolator.py": (r"peak transmitted acceleration ([\d.]+) g(?:.|\n)*at the "
+                               r"mount's frequency: ([\d.]+) g", (10.0, 10.0), 5e-4),
+    # the specification's grms (exact power-law integral) and the stroke check
+    "plot_random_accelerometer.py": (r"specification: ([\d.]+) g rms\nrms travel ([\d.]+) um",
+                                     (6.064, 0.6922), 5e-4),
     "plot_test_pad.py": (r"zeta = ([\d.]+), omega_n = ([\d.]+) rad/s\n"
                          r"largest excursion ([\d.]+) m", (0.04711, 3.1451, 0.02595), 5e-5),
     # the peak checked against solve_ivp of the two pieces at rtol 1e-12: 0.035361305 m
