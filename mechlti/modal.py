@@ -40,6 +40,7 @@ __all__ = [
     "modal_free_response",
     "modal_impulse_response",
     "modal_step_response",
+    "modal_harmonic_response",
     "FRFKind",
     "Normalization",
 ]
@@ -782,3 +783,50 @@ def modal_step_response(system, t, input_index: int = 0) -> np.ndarray:
     nm = _classical_modes(system)
     e = _input_column(system, input_index)
     return nm.shapes @ ((nm.shapes.T @ e)[:, None] * _unit(nm, t, "step"))
+
+
+def modal_harmonic_response(system, frequency, t, input_index: int = 0, *,
+                            kind: str = "cos", part: str = "total") -> np.ndarray:
+    r"""Displacements under a unilateral harmonic force :math:`\cos(\omega t)u(t)` (or
+    sine) on one input, from rest, by modal superposition.
+
+    Parameters
+    ----------
+    system : MultiDofSystem
+        Classically damped, stable, without rigid-body modes.
+    frequency : float
+        Forcing frequency ω, > 0 [rad/s]
+    t : array_like
+        Times, 1-D [s]
+    input_index : int, optional
+        Column of the input matrix that the force drives [-]
+    kind : {"cos", "sin"}, optional
+        The forcing :math:`\cos\omega t` or :math:`\sin\omega t`, switched on at t = 0.
+    part : {"total", "steady", "transient"}, optional
+        As in :func:`mechlti.harmonic.cosine_response`.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n, len(t)), :math:`\sum_j\boldsymbol\phi_j(\boldsymbol\phi_j^T\mathbf e)\,x_{C,j}(t)`
+        with the total harmonic response :math:`x_C` of each mode (Eqs. 2.125 to 2.135;
+        :math:`x_S`, Eqs. 2.136 to 2.144, for the sine) [m/N]
+    """
+    from . import harmonic
+
+    nm = _classical_modes(system)
+    if "rigid-body" in nm.kinds:
+        raise ValueError("modal_harmonic_response needs every mode elastic; this system has a "
+                         "rigid-body mode (its harmonic response grows without bound)")
+    if kind not in ("cos", "sin"):
+        raise ValueError(f"kind must be 'cos' or 'sin'; got {kind!r}")
+    w = _v.scalar(frequency, "frequency", _v.positive)
+    t = _v.real(t, "t")
+    if t.ndim != 1:
+        raise ValueError(f"t must be a 1-D array of times; got shape {t.shape}")
+    e = _input_column(system, input_index)
+    f = harmonic.cosine_response if kind == "cos" else harmonic.sine_response
+    unit = np.array([f(wj, zj, w, t, part=part) for wj, zj in
+                     zip(nm.natural_frequencies, nm.damping_ratios, strict=True)])
+    return nm.shapes @ ((nm.shapes.T @ e)[:, None] * unit)
+

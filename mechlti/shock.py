@@ -51,6 +51,7 @@ __all__ = [
     "PSDSpec",
     "RandomResponse",
     "random_response",
+    "response_psd",
     "miles_rms",
     "peak_factor",
     "Output",
@@ -807,6 +808,78 @@ def random_response(system, spec: PSDSpec, *, output: Output = "acceleration",
                           zero_crossing_rate=math.sqrt(m2 / m0) if m0 > 0 else math.nan,
                           peak_rate=math.sqrt(m4 / m2) if m2 > 0 else math.nan,
                           quadrature_error=e0)
+
+
+def response_psd(system, specs, frequency, *, output: Output = "acceleration",
+                 excitation: Literal["base", "force"] = "base", dofs=None):
+    r"""Response PSD: :math:`|H|^2S` for one input, :math:`\mathbf H\mathbf S\mathbf H^H` for
+    several.
+
+    Parameters
+    ----------
+    system : SecondOrderSystem or MultiDofSystem
+        A SecondOrderSystem on a moving base (``excitation="base"``) or driven by a force;
+        a MultiDofSystem driven by forces on its inputs.
+    specs : PSDSpec or sequence of PSDSpec
+        The input PSD; for a MultiDofSystem one per input column, uncorrelated (a
+        diagonal input spectral matrix) [(m/s²)²/Hz or N²/Hz]
+    frequency : array_like
+        Frequencies, 1-D, >= 0 [Hz]
+    output : {"displacement", "velocity", "acceleration"}, optional
+        As in :func:`random_response`.
+    excitation : {"base", "force"}, optional
+        As in :func:`random_response`.
+    dofs : sequence of int, optional
+        Output degrees of freedom of a MultiDofSystem; all by default.
+
+    Returns
+    -------
+    numpy.ndarray
+        SecondOrderSystem: shape (F,), real; MultiDofSystem: (F, outputs, outputs), the
+        Hermitian spectral matrix of the outputs (its diagonal the auto-PSDs)
+        [unit of the output² / Hz]
+    """
+    from .systems import MultiDofSystem, SecondOrderSystem
+
+    if output not in ("displacement", "velocity", "acceleration"):
+        raise ValueError(f"output must be 'displacement', 'velocity' or 'acceleration'; got "
+                         f"{output!r}")
+    f = _v.nonnegative(frequency, "frequency")
+    if f.ndim != 1:
+        raise ValueError(f"frequency must be a 1-D array; got shape {f.shape}")
+    w = _TWO_PI * f
+    if isinstance(system, SecondOrderSystem):
+        if not isinstance(specs, PSDSpec):
+            raise TypeError(f"specs must be a PSDSpec for a SecondOrderSystem; got "
+                            f"{type(specs).__name__}")
+        m, c, k = system.mass, system.damping, system.stiffness
+        d = k - m * w * w + 1j * c * w
+        if excitation == "base":
+            rel = -m / d
+            H = {"displacement": rel, "velocity": 1j * w * rel,
+                 "acceleration": (k + 1j * c * w) / d}[output]
+        elif excitation == "force":
+            H = {"displacement": 1 / d, "velocity": 1j * w / d,
+                 "acceleration": -w * w / d}[output]
+        else:
+            raise ValueError(f"excitation must be 'base' or 'force'; got {excitation!r}")
+        return np.abs(H) ** 2 * np.asarray(specs(f))
+    if not isinstance(system, MultiDofSystem):
+        raise TypeError(f"system must be a SecondOrderSystem or MultiDofSystem; got "
+                        f"{type(system).__name__}")
+    if excitation != "force":
+        raise ValueError("excitation='base' needs a SecondOrderSystem; give a MultiDofSystem "
+                         "its base motion as forces (-M iota a) instead")
+    m_in = system.input_matrix.shape[1]
+    seq = [specs] if isinstance(specs, PSDSpec) else list(specs)
+    if len(seq) != m_in or not all(isinstance(x, PSDSpec) for x in seq):
+        raise ValueError(f"specs must hold one PSDSpec per input column ({m_in}); got "
+                         f"{len(seq)} items")
+    kind = {"displacement": "receptance", "velocity": "mobility",
+            "acceleration": "accelerance"}[output]
+    H = system.frf(w, kind=kind, dofs=dofs)  # (F, o, i)
+    S = np.stack([np.asarray(x(f)) for x in seq], axis=1)  # (F, i)
+    return np.einsum("foi,fi,fpi->fop", H, S, np.conj(H))
 
 
 def miles_rms(natural_frequency, damping_ratio, level):

@@ -395,6 +395,31 @@ def test_modal_superposition_against_solve_ivp(ends):
     np.testing.assert_allclose(step, _ivp(s, t, np.zeros(n), np.zeros(n), force), atol=1e-10)
 
 
+@pytest.mark.parametrize("kind", ["cos", "sin"])
+def test_modal_harmonic_response_against_solve_ivp(kind):
+    n = 5
+    s0 = chain(n)
+    s = MultiDofSystem(s0.mass, modal.rayleigh_damping(s0.mass, s0.stiffness, 0.3, 0.003),
+                       s0.stiffness)
+    w = 9.0
+    t = np.linspace(0.0, 4.0, 401)
+    A, B = s.state_matrices()
+
+    def rhs(tt, z):
+        drive = np.cos(w * tt) if kind == "cos" else np.sin(w * tt)
+        return A @ z + B[:, 1] * drive
+
+    sol = integrate.solve_ivp(rhs, (0.0, 4.0), np.zeros(2 * n), t_eval=t, method="DOP853",
+                              rtol=1e-12, atol=1e-14)
+    got = modal.modal_harmonic_response(s, w, t, 1, kind=kind)
+    np.testing.assert_allclose(got, sol.y[:n], atol=1e-10)
+    steady = modal.modal_harmonic_response(s, w, t, 1, kind=kind, part="steady")
+    H = s.frf([w], dofs=None, inputs=[1])[0, :, 0]  # steady state from the FRF
+    ref = (H[:, None] * np.exp(1j * w * t)).real if kind == "cos" else \
+        (H[:, None] * np.exp(1j * w * t)).imag
+    np.testing.assert_allclose(steady, ref, atol=1e-12)
+
+
 def test_modal_superposition_refuses_non_classical_damping():
     s0 = chain(3)
     C = np.zeros((3, 3))

@@ -88,7 +88,7 @@ NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system"
            "cycles", "hz", "columns", "what", "time", "signal", "record", "real", "imag",
            "magnitude", "frf", "elements", "equilibrium", "parameters", "inputs", "search",
            "samples", "method", "normalization", "residual", "modes", "input_index",
-           "coordinates", "entries", "excitation"}
+           "coordinates", "entries", "excitation", "environment", "specs"}
 
 
 def _params(func):

@@ -259,6 +259,27 @@ def test_random_response_n_dof_equals_the_oscillator():
         assert a.rms == pytest.approx(b.rms, rel=1e-10)
 
 
+def test_response_psd_integrates_to_the_rms_and_sums_uncorrelated_inputs():
+    s = SecondOrderSystem.from_natural_frequency(2 * np.pi * 150.0, 0.05)
+    f = np.linspace(20.0, 2000.0, 400_001)
+    psd = shock.response_psd(s, SPEC, f)
+    assert math.sqrt(np.trapezoid(psd, f)) == pytest.approx(shock.random_response(s, SPEC).rms,
+                                                            rel=1e-7)
+    # two uncorrelated forces on a 3-dof chain: the diagonal is the sum of the two |H|^2 S
+    K = 1e4 * (2 * np.eye(3) - np.eye(3, k=1) - np.eye(3, k=-1))
+    chain = MultiDofSystem(np.eye(3), 0.002 * K, K, np.eye(3)[:, [0, 2]])
+    sa = shock.PSDSpec([5.0, 50.0], [1.0, 1.0])
+    sb = shock.PSDSpec([5.0, 50.0], [2.0, 0.5])
+    fq = np.linspace(5.0, 50.0, 301)
+    Sy = shock.response_psd(chain, [sa, sb], fq, output="displacement", excitation="force")
+    H = chain.frf(2 * np.pi * fq)
+    ref = np.abs(H[:, :, 0]) ** 2 * sa(fq)[:, None] + np.abs(H[:, :, 1]) ** 2 * sb(fq)[:, None]
+    np.testing.assert_allclose(np.einsum("foo->fo", Sy).real, ref, rtol=1e-12)
+    np.testing.assert_allclose(Sy, np.conj(np.swapaxes(Sy, 1, 2)), rtol=1e-13)  # Hermitian
+    with pytest.raises(ValueError, match=r"specs must hold one PSDSpec per input column \(2\)"):
+        shock.response_psd(chain, [sa], fq, excitation="force")
+
+
 def test_peak_factor():
     # nu0 T = 1000 cycles: sqrt(2 ln 1000) = 3.717, plus 0.5772 / 3.717
     assert float(shock.peak_factor(100.0, 10.0)) == pytest.approx(
