@@ -137,6 +137,9 @@ def test_srs_against_pyyeti():
         # pyyeti's relative-displacement coefficients cancel at small wn T (4e-8 at 1 Hz
         # here); mechlti's come from the book's closed forms and agree with expm to 1e-11
         np.testing.assert_allclose(ours.primary, primary, rtol=tol)
+        # where wn T is not small pyyeti's formulas keep their digits: 1e-10 there
+        fast = 2 * np.pi * freq / sr > 0.05
+        np.testing.assert_allclose(ours.primary[fast], primary[fast], rtol=1e-10)
         # pyyeti samples the free decay after the record; mechlti's residual is its exact
         # largest magnitude: never smaller, and larger by at most the sampling of a peak
         assert np.all(ours.residual >= residual * (1 - tol))
