@@ -66,6 +66,24 @@ from .systems import FirstOrderSystem, MultiDofSystem, SecondOrderSystem
 
 __version__ = "0.1.0"
 
+# modules loaded on first access (they import sympy or matplotlib): ``mechlti.lagrange``
+# works after ``import mechlti`` without making the import heavy
+_LAZY = ("lagrange", "models", "plotting", "tour", "cli")
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        import importlib
+
+        module = importlib.import_module(f".{name}", __name__)
+        globals()[name] = module
+        return module
+    raise AttributeError(f"module 'mechlti' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted({*globals(), *_LAZY})
+
 __all__ = [
     "SecondOrderSystem",
     "FirstOrderSystem",

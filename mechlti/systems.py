@@ -36,6 +36,7 @@ __all__ = ["SecondOrderSystem", "FirstOrderSystem", "MultiDofSystem", "SystemSum
 Output = Literal["displacement", "velocity", "acceleration"]
 
 _SUFFIX = {"displacement": "", "velocity": "_dot", "acceleration": "_ddot"}
+_TINY = np.finfo(float).tiny
 
 
 def _outputs(output) -> tuple[str, ...]:
@@ -181,6 +182,12 @@ class SecondOrderSystem:
         self._mass = _v.scalar(mass, "mass", _v.positive)
         self._damping = _v.scalar(damping, "damping", _v.nonnegative)
         self._stiffness = _v.scalar(stiffness, "stiffness", _v.positive)
+        wn, z = self.natural_frequency, self.damping_ratio
+        if not (0.0 < wn < math.inf and math.isfinite(z)) or (self._damping > 0 and z == 0.0):
+            raise ValueError(
+                f"mass, damping and stiffness ({self._mass!r}, {self._damping!r}, "
+                f"{self._stiffness!r}) give a natural frequency {wn!r} and a damping ratio "
+                f"{z!r} outside the floating-point range; rescale the units")
 
     @classmethod
     def from_natural_frequency(cls, natural_frequency, damping_ratio, mass=1.0):
@@ -202,8 +209,13 @@ class SecondOrderSystem:
         wn = _v.scalar(natural_frequency, "natural_frequency", _v.positive)
         zeta = _v.scalar(damping_ratio, "damping_ratio", _v.nonnegative)
         m = _v.scalar(mass, "mass", _v.positive)
-        obj = cls(m, 2.0 * zeta * m * wn, m * wn * wn)
-        return obj
+        k, c = m * wn * wn, 2.0 * zeta * m * wn
+        if not (_TINY <= k < math.inf and c < math.inf) or (zeta > 0 and c < _TINY):
+            raise ValueError(
+                f"natural_frequency {wn!r}, damping_ratio {zeta!r} and mass {m!r} give a "
+                f"stiffness m wn^2 = {k!r} and a damping 2 zeta m wn = {c!r} outside the "
+                "floating-point range; rescale the units")
+        return cls(m, c, k)
 
     @classmethod
     def from_lti(cls, system):
@@ -267,12 +279,18 @@ class SecondOrderSystem:
     @property
     def natural_frequency(self) -> float:
         """Undamped natural frequency :math:`\\sqrt{k/m}` [rad/s]."""
-        return math.sqrt(self._stiffness / self._mass)
+        q = self._stiffness / self._mass
+        if 0.0 < q < math.inf and q >= _TINY:
+            return math.sqrt(q)
+        return math.sqrt(self._stiffness) / math.sqrt(self._mass)  # k/m over- or underflows
 
     @property
     def damping_ratio(self) -> float:
         """Damping ratio :math:`c/(2\\sqrt{km})` [-]."""
-        return self._damping / (2.0 * math.sqrt(self._stiffness * self._mass))
+        km = self._stiffness * self._mass
+        if km < math.inf and km >= _TINY:
+            return self._damping / (2.0 * math.sqrt(km))
+        return self._damping / (2.0 * math.sqrt(self._stiffness) * math.sqrt(self._mass))
 
     @property
     def damped_frequency(self) -> float:

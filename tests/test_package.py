@@ -46,6 +46,24 @@ def test_import_is_light_quiet_and_pure():
     assert r.returncode == 0 and r.stdout == "" and r.stderr == "", r.stderr
 
 
+def test_lazy_modules_load_on_first_access():
+    code = (
+        "import sys, mechlti\n"
+        "assert 'sympy' not in sys.modules\n"
+        "lin = mechlti.lagrange.LagrangeModel\n"
+        "assert 'sympy' in sys.modules and mechlti.models.overhead_crane\n"
+        "assert 'lagrange' in dir(mechlti)\n"
+        "try:\n"
+        "    mechlti.nonsense\n"
+        "except AttributeError as e:\n"
+        "    assert \"has no attribute 'nonsense'\" in str(e)\n"
+        "else:\n"
+        "    raise SystemExit('no AttributeError')\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+
+
 def test_import_time_budget():
     # the cumulative import time python reports for mechlti (interpreter start-up
     # excluded), median of three fresh processes: within 0.5 s on the project's machine
