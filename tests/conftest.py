@@ -24,3 +24,14 @@ def slow_rate(zeta):
 @pytest.fixture
 def repo_root():
     return REPO
+
+
+@pytest.fixture(autouse=True)
+def _numpy_print_options():
+    """Restore numpy's print options after each test: importing pyyeti (a test-only
+    reference) switches them to the legacy 1.13 style, which the doctests would see."""
+    import numpy as np
+
+    saved = np.get_printoptions()
+    yield
+    np.set_printoptions(**saved)
