@@ -28,6 +28,10 @@ class _Parser(argparse.ArgumentParser):
         raise _UsageError(message)
 
 
+_JSON_HELP = ("print the results as JSON (non-finite numbers as Infinity, -Infinity and NaN, "
+              "which Python's json.loads reads back as floats)")
+
+
 def _build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="mechlti",
@@ -54,7 +58,7 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="stiffness [N/m]")
     s.add_argument("--plot", metavar="FILE.png",
                    help="write free, impulse and step response plots to this PNG file")
-    s.add_argument("--json", action="store_true", help="print the results as JSON")
+    s.add_argument("--json", action="store_true", help=_JSON_HELP)
 
     d = sub.add_parser("design", help="design an instrument or an isolator from a specification",
                        description="Design an accelerometer, seismograph, velocity meter or "
@@ -74,7 +78,7 @@ def _build_parser() -> argparse.ArgumentParser:
             p.add_argument("--mass", type=float, metavar="M",
                            help="seismic mass [kg], to get stiffness and damping")
         p.add_argument("--plot", metavar="FILE.png", help="write the design's Bode plot")
-        p.add_argument("--json", action="store_true", help="print the design as JSON")
+        p.add_argument("--json", action="store_true", help=_JSON_HELP)
 
     a = kinds.add_parser("accelerometer", help="flat reading from 0 up to a frequency")
     a.add_argument("--max-frequency", type=float, required=True, metavar="W",
@@ -102,7 +106,14 @@ def _build_parser() -> argparse.ArgumentParser:
 
     ident = sub.add_parser("identify", help="identify natural frequency and damping from a file",
                            description="Identify natural frequency and damping ratio from a "
-                           "free-decay record or an FRF, read from CSV or UFF (type 58).")
+                           "free-decay record or an FRF, read from CSV or UFF (type 58). A CSV "
+                           "file holds one sample per line, values separated by commas "
+                           "(semicolons, tabs or spaces also work), an optional header line of "
+                           "column names, and lines starting with # as comments; columns are "
+                           "chosen by 0-based index or header name. decay: time [s] (default "
+                           "column 0) and the record (default 1); frf: frequency (default 0, in "
+                           "rad/s, or Hz with --hz) and the real and imaginary parts (default 1 "
+                           "and 2), or a magnitude column.")
     what = ident.add_subparsers(dest="source", metavar="SOURCE", parser_class=_Parser,
                                 required=True)
     dec = what.add_parser("decay", help="a free-decay time record")
@@ -126,7 +137,7 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="fit only inside this band (units of the file)")
     for p in (dec, fr):
         p.add_argument("--plot", metavar="FILE.png", help="write the data with the fit over it")
-        p.add_argument("--json", action="store_true", help="print the results as JSON")
+        p.add_argument("--json", action="store_true", help=_JSON_HELP)
 
     mo = sub.add_parser("modes", help="natural frequencies and mode shapes of an n-dof system",
                         description="Normal modes of M q'' + C q' + K q = 0: natural "
@@ -141,7 +152,7 @@ def _build_parser() -> argparse.ArgumentParser:
     mo.add_argument("--normalization", default="mass", choices=["mass", "max", "unit"],
                     help="scale of the shapes (default: %(default)s)")
     mo.add_argument("--plot", metavar="FILE.png", help="write the mode shapes to this PNG file")
-    mo.add_argument("--json", action="store_true", help="print the modes as JSON")
+    mo.add_argument("--json", action="store_true", help=_JSON_HELP)
     return parser
 
 
@@ -182,6 +193,9 @@ def _design(args) -> int:
             args.excitation_frequency * unit, args.max_transmissibility, args.mass,
             damping_ratio=args.damping_ratio)
     else:
+        if args.phase_error_deg is not None and not 0.0 < args.phase_error_deg < 90.0:
+            raise ValueError(f"--phase-error-deg must be in (0, 90) degrees; got "
+                             f"{args.phase_error_deg!r}")
         phase = None if args.phase_error_deg is None else math.radians(args.phase_error_deg)
         kw = {"damping_ratio": args.damping_ratio, "mass": args.mass, "phase_error": phase}
         if args.kind == "accelerometer":
@@ -307,12 +321,12 @@ def _modes(args) -> int:
 
 
 def _json_safe(obj):
+    """Plain data for ``json.dumps``: floats, including the non-finite ones, pass through
+    (written Infinity, -Infinity and NaN, which ``json.loads`` reads back as floats)."""
     if isinstance(obj, dict):
         return {k: _json_safe(v) for k, v in obj.items()}
-    if isinstance(obj, list):
+    if isinstance(obj, (list, tuple)):
         return [_json_safe(v) for v in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None if math.isnan(obj) else ("inf" if obj > 0 else "-inf")
     return obj
 
 
@@ -344,6 +358,10 @@ def main(argv=None) -> int:
         if args.command == "modes":
             return _modes(args)
         return _sdof(args)
+    except BrokenPipeError:  # the reader (head, less) closed the pipe: nothing went wrong
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # no second error when Python flushes at exit
+        return 0
     except _UsageError as exc:
         print(f"mechlti: error: {exc} (see 'mechlti --help')", file=sys.stderr)
         return 2

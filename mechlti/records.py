@@ -49,14 +49,19 @@ def read_csv_columns(path, columns, *, what=None):
     """
     path = os.fspath(path)
     what = list(what) if what is not None else [f"#{i}" for i in range(len(columns))]
+    _check_file(path)
     try:
         with open(path, newline="", encoding="utf-8-sig") as fh:
             lines = [(i + 1, line) for i, line in enumerate(fh)
                      if line.strip() and not line.lstrip().startswith("#")]
     except OSError as exc:
         raise ValueError(f"{path}: cannot be read ({exc.strerror or exc})") from None
-    except UnicodeDecodeError:
-        raise ValueError(f"{path}: not a text file") from None
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path}: not UTF-8 text (byte {exc.object[exc.start]:#04x} at offset "
+                         f"{exc.start}); save it as UTF-8") from None
+    nul = next((n for n, line in lines if "\x00" in line), None)
+    if nul is not None:
+        raise ValueError(f"{path}: line {nul} holds NUL bytes: a binary file, not CSV text")
     if not lines:
         raise ValueError(f"{path}: no data")
     sample = "".join(line for _, line in lines[:20])
@@ -106,12 +111,18 @@ def read_csv_columns(path, columns, *, what=None):
     return out
 
 
+def _check_file(path: str) -> None:
+    if os.path.isdir(path):
+        raise ValueError(f"{path}: a directory, not a file")
+    if not os.path.exists(path):
+        raise ValueError(f"{path}: no such file")
+
+
 def _uff_sets(path):
     import pyuff
 
     path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise ValueError(f"{path}: no such file")
+    _check_file(path)
     try:
         sets = pyuff.UFF(path).read_sets()
     except Exception as exc:  # pyuff raises bare Exceptions on malformed files

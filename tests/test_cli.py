@@ -1,6 +1,7 @@
 """The mechlti command line, run as a user runs it (in a subprocess)."""
 
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -54,9 +55,10 @@ def test_sdof_json_and_overdamped():
     data = json.loads(r.stdout)
     assert data["regime"] == "overdamped"
     assert data["damping_ratio"] == 2.5
-    assert data["damped_frequency"] is None  # nan: no damped frequency
-    assert data["logarithmic_decrement"] == "inf"
-    assert data["step"]["peak_time"] == "inf" and data["step"]["overshoot"] == 0.0
+    assert math.isnan(data["damped_frequency"])  # no damped frequency: NaN round-trips
+    assert data["logarithmic_decrement"] == math.inf
+    assert data["step"]["peak_time"] == math.inf and data["step"]["overshoot"] == 0.0
+    assert '"logarithmic_decrement": Infinity' in r.stdout
 
 
 def test_sdof_plot_writes_png(tmp_path):
@@ -142,7 +144,7 @@ def test_design_json_kinds():
     r = run("design", "seismograph", "--min-frequency", "2", "--amplitude-error", "0.05",
             "--json")
     data = json.loads(r.stdout)
-    assert data["band"]["high"] == "inf" and data["band"]["low"] == pytest.approx(2.0)
+    assert data["band"]["high"] == math.inf and data["band"]["low"] == pytest.approx(2.0)
     r = run("design", "velocity-meter", "--min-frequency", "2", "--max-frequency", "200",
             "--amplitude-error", "0.1", "--phase-error-deg", "30", "--json")
     data = json.loads(r.stdout)
@@ -221,3 +223,45 @@ def test_modes_bad_input(args, message, tmp_path):
     assert r.returncode != 0 and r.stdout == ""
     assert r.stderr.count("\n") == 1 and r.stderr.startswith(message), r.stderr
     assert sorted(os.listdir(tmp_path)) == before
+
+
+def test_a_closed_pipe_is_not_an_error(tmp_path):
+    import numpy as np
+
+    n = 300
+    K = 100.0 * (2 * np.eye(n) - np.eye(n, k=1) - np.eye(n, k=-1))
+    np.savez(tmp_path / "big.npz", M=np.eye(n), K=K)  # its JSON is about 2 MB
+    env = dict(os.environ, MPLBACKEND="Agg")
+    p = subprocess.Popen([sys.executable, "-m", "mechlti", "modes", str(tmp_path / "big.npz"),
+                          "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    p.stdout.read(100)
+    p.stdout.close()  # as head does
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 0 and err == b""
+
+
+@pytest.mark.parametrize("args, message", [
+    (["design", "velocity-meter", "--min-frequency", "2", "--max-frequency", "200",
+      "--amplitude-error", "0.1", "--phase-error-deg", "-5"],
+     "mechlti: error: --phase-error-deg must be in (0, 90) degrees; got -5.0"),
+    (["identify", "decay", "."], "mechlti: error: .: a directory, not a file"),
+    (["identify", "decay", "missing.csv"], "mechlti: error: missing.csv: no such file"),
+    (["identify", "decay", "latin.csv"],
+     "mechlti: error: latin.csv: not UTF-8 text (byte 0xe9 at offset"),
+    (["identify", "decay", "nul.csv"],
+     "mechlti: error: nul.csv: line 2 holds NUL bytes: a binary file, not CSV text"),
+])
+def test_file_and_unit_errors_say_what_the_user_gave(args, message, tmp_path):
+    (tmp_path / "latin.csv").write_bytes("t,d\xe9placement\n0,1\n1,2\n".encode("latin-1"))
+    (tmp_path / "nul.csv").write_bytes(b"t,x\n0,\x001\n1,2\n")
+    before = sorted(os.listdir(tmp_path))
+    r = run(*args, cwd=tmp_path)
+    assert r.returncode != 0 and r.stdout == ""
+    assert r.stderr.count("\n") == 1 and r.stderr.startswith(message), r.stderr
+    assert sorted(os.listdir(tmp_path)) == before
+
+
+def test_identify_help_says_the_csv_layout():
+    r = run("identify", "--help")
+    assert r.returncode == 0 and "0-based index or header name" in r.stdout
+    assert "Infinity" in run("sdof", "--help").stdout

@@ -65,7 +65,7 @@ def test_to_dict_is_plain_and_round_trips_through_json():
     assert d["modal_constant"] == {"real": pytest.approx(3.0), "imag": pytest.approx(0.0, abs=1e-9)}
     design = instruments.design_seismograph(2.0, 0.05)
     data = json.loads(json.dumps(_json_safe(design.to_dict())))
-    assert data["band"]["high"] == "inf" and data["kind"] == "seismograph"
+    assert data["band"]["high"] == math.inf and data["kind"] == "seismograph"
     res = harmonic.resonance(np.array([0.1, 0.2]))
     assert res.to_dict()["frequency_ratio"] == pytest.approx([math.sqrt(0.98), math.sqrt(0.92)])
     assert "array of shape (2,)" in str(res)
