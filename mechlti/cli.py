@@ -137,6 +137,9 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="fit only inside this band (units of the file)")
     for p in (dec, fr):
         p.add_argument("--plot", metavar="FILE.png", help="write the data with the fit over it")
+        p.add_argument("--strict", action="store_true",
+                       help="exit with status 3 when a fit is doubtful (its quality flag is not "
+                       "'ok'; the reasons are printed as warnings either way)")
         p.add_argument("--json", action="store_true", help=_JSON_HELP)
 
     mo = sub.add_parser("modes", help="natural frequencies and mode shapes of an n-dof system",
@@ -219,6 +222,20 @@ def _design(args) -> int:
 
 
 def _identify(args) -> int:
+    import warnings
+
+    from ._warnings import MechltiWarning
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", MechltiWarning)
+        status = _identify_fits(args)
+    doubts = [w for w in caught if issubclass(w.category, MechltiWarning)]
+    for w in doubts:
+        print(f"mechlti: warning: {w.message}", file=sys.stderr)
+    return 3 if (doubts and args.strict and status == 0) else status
+
+
+def _identify_fits(args) -> int:
     from . import identify, records
 
     if args.plot is not None:

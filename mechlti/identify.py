@@ -42,6 +42,19 @@ _TWO_PI = 2.0 * np.pi
 # ----------------------------------------------------------------------------------------
 
 
+def _flag(where: str, doubts: list) -> str:
+    """The quality flag of a fit: "ok", or its doubts, each warned (MechltiWarning)."""
+    if not doubts:
+        return "ok"
+    import warnings
+
+    from ._warnings import MechltiWarning
+
+    text = "; ".join(doubts)
+    warnings.warn(f"{where}: {text}", MechltiWarning, stacklevel=3)
+    return text
+
+
 @dataclass(frozen=True, eq=False)
 class DecrementFit(Result):
     """Logarithmic decrement of a free-decay record, and what follows from it.
@@ -80,6 +93,7 @@ class FreeDecayFit(Result):
     residual_rms: float
     r_squared: float
     samples: int
+    quality: str = "ok"
 
     _units = {"natural_frequency": "rad/s", "natural_frequency_std": "rad/s"}
 
@@ -125,6 +139,7 @@ class FRFFit(Result):
     relative_residual: float
     r_squared: float
     samples: int
+    quality: str = "ok"
 
     _units = {"natural_frequency": "rad/s"}
 
@@ -587,12 +602,29 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     except np.linalg.LinAlgError:
         wn_std = z_std = math.nan
     regime = damping_regime(zeta)
+    r2 = 1 - float(r @ r) / ss_tot if ss_tot > 0 else math.nan
+    doubts = []
+    if not r2 >= 0.5:
+        doubts.append(f"the closed form explains only {r2:.3g} of the record's variance")
+    q = max(x.size // 4, 1)
+    early = float(np.sqrt(np.mean((x[:q] - coef[2]) ** 2)))
+    late = float(np.sqrt(np.mean((x[-q:] - coef[2]) ** 2)))
+    if zeta < 1e-8 and late > 1.05 * early:
+        doubts.append(f"the record grows (rms of its last quarter {late / early:.3g} times its "
+                      "first): not the free decay of a damped system, whose damping ratio "
+                      "would be >= 0")
+    elif zeta >= 1e-8 and not z_std <= zeta:
+        doubts.append(f"the record does not determine the damping ratio (standard deviation "
+                      f"{z_std:.3g} against {zeta:.3g})")
+    if not wn_std <= 0.2 * wn:
+        doubts.append(f"the record does not determine the natural frequency (standard "
+                      f"deviation {wn_std:.3g} against {wn:.3g} rad/s)")
+    quality = _flag("fit_free_decay", doubts)
     return FreeDecayFit(natural_frequency=wn, natural_frequency_std=wn_std, damping_ratio=zeta,
                         damping_ratio_std=z_std, x0=float(coef[0]), v0=float(coef[1]),
                         offset=float(coef[2]), regime=regime,
                         residual_rms=float(math.sqrt(np.mean(r * r))),
-                        r_squared=1 - float(r @ r) / ss_tot if ss_tot > 0 else math.nan,
-                        samples=int(x.size))
+                        r_squared=r2, samples=int(x.size), quality=quality)
 
 
 # ----------------------------------------------------------------------------------------
@@ -845,9 +877,20 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
     r = A * shape - H
     rel = float(np.linalg.norm(r) / np.linalg.norm(H))
     ss_tot = float(np.sum(np.abs(H - H.mean()) ** 2))
+    r2 = 1 - float(np.sum(np.abs(r) ** 2)) / ss_tot
+    doubts = []
+    if zeta < 1e-8:
+        doubts.append("the damping ratio ended at its bound 0")
+    span = w[-1] - w[0]
+    if not (w[0] + 0.01 * span < wn < w[-1] - 0.01 * span):
+        doubts.append(f"the natural frequency {wn:.6g} rad/s ended at or beyond the edge of "
+                      f"the band [{w[0]:.6g}, {w[-1]:.6g}]")
+    if not rel <= 0.3:
+        doubts.append(f"the single mode leaves a relative residual of {rel:.3g} (another mode "
+                      "in the band, or noise): narrow the band around one peak")
+    quality = _flag("fit_frf", doubts)
     return FRFFit(natural_frequency=wn, damping_ratio=zeta, modal_constant=A, kind=kind,
-                  relative_residual=rel, r_squared=1 - float(np.sum(np.abs(r) ** 2)) / ss_tot,
-                  samples=int(w.size))
+                  relative_residual=rel, r_squared=r2, samples=int(w.size), quality=quality)
 
 
 # ----------------------------------------------------------------------------------------

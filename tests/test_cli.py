@@ -265,3 +265,18 @@ def test_identify_help_says_the_csv_layout():
     r = run("identify", "--help")
     assert r.returncode == 0 and "0-based index or header name" in r.stdout
     assert "Infinity" in run("sdof", "--help").stdout
+
+
+def test_identify_strict_exits_3_on_a_doubtful_fit(tmp_path):
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    t = np.linspace(0, 10, 2000)
+    np.savetxt(tmp_path / "noise.csv", np.column_stack([t, rng.standard_normal(t.size)]),
+               delimiter=",")
+    r = run("identify", "decay", "noise.csv", cwd=tmp_path)
+    assert r.returncode == 0 and "mechlti: warning: fit_free_decay: the closed form explains" \
+        in r.stderr
+    assert "quality" in r.stdout
+    r = run("identify", "decay", "noise.csv", "--strict", cwd=tmp_path)
+    assert r.returncode == 3 and "mechlti: warning:" in r.stderr

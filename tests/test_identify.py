@@ -256,3 +256,46 @@ def test_short_heavily_damped_record_says_use_the_fit():
     t, x = decay_record(0.5, np.inf)
     with pytest.raises(ValueError, match=r"too few for a decrement .*fit_free_decay"):
         identify.fit_decrement(t, x)
+
+
+# ---------------------------------------------------------------------------------------
+# fits of nothing warn and carry a quality flag
+# ---------------------------------------------------------------------------------------
+
+
+def _fits_of_nothing():
+    rng = np.random.default_rng(0)
+    t = np.linspace(0, 10, 2000)
+    return t, {
+        "white noise": (rng.standard_normal(t.size), "explains only"),
+        "step": (np.where(t > 5, 1.0, 0.0) + 1e-3 * rng.standard_normal(t.size),
+                 "does not determine the damping ratio"),
+        "spike": (np.where(np.arange(t.size) == 700, 1.0, 0.0), "explains only"),
+        "ramp": (t + 1e-3 * rng.standard_normal(t.size), "does not determine"),
+        "growing": (np.exp(0.05 * t) * np.cos(2 * np.pi * t), "the record grows"),
+    }
+
+
+@pytest.mark.parametrize("case", ["white noise", "step", "spike", "ramp", "growing"])
+def test_fit_free_decay_warns_on_records_that_are_not_decays(case):
+    from mechlti import MechltiWarning
+
+    t, cases = _fits_of_nothing()
+    x, message = cases[case]
+    with pytest.warns(MechltiWarning, match=message):
+        fit = identify.fit_free_decay(t, x)
+    assert message in fit.quality
+
+
+def test_fit_frf_warns_on_two_modes_and_on_noise():
+    from mechlti import MechltiWarning
+
+    w = np.linspace(5, 15, 400)
+    two = 1 / (81 - w**2 + 2j * 0.02 * 9 * w) + 1 / (100 - w**2 + 2j * 0.02 * 10 * w)
+    with pytest.warns(MechltiWarning, match=r"relative residual of 0.5\d* \(another mode"):
+        assert identify.fit_frf(w, two).quality != "ok"
+    rng = np.random.default_rng(1)
+    with pytest.warns(MechltiWarning, match=r"fit_frf: "):
+        identify.fit_frf(w, rng.standard_normal(400) + 1j * rng.standard_normal(400))
+    one = 1 / (81 - w**2 + 2j * 0.02 * 9 * w)
+    assert identify.fit_frf(w, one).quality == "ok"  # no warning: the suite makes them errors
