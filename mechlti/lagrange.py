@@ -195,6 +195,22 @@ def _roots_newton(f, symbols, boxes, samples):
     return [list(x) for x in found], how
 
 
+def _energy(value, name: str):
+    """A sympy expression for an energy, dissipation function or power, finite."""
+    if value is None:
+        raise TypeError(f"{name} must be a sympy expression (or 0); got None")
+    if isinstance(value, str):
+        raise TypeError(f"{name} must be a sympy expression, not a string; got {value!r} "
+                        "(build it from dynamicsymbols and symbols)")
+    try:
+        e = sp.sympify(value)
+    except (sp.SympifyError, TypeError):
+        raise TypeError(f"{name} must be a sympy expression; got {type(value).__name__}") from None
+    if e.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
+        raise ValueError(f"{name} must be finite; it holds nan, oo or zoo: {e}")
+    return e
+
+
 def _unsubstituted(names) -> ValueError:
     """The one error for symbols that have no value."""
     return ValueError(f"parameters left unsubstituted: {sorted(names)}")
@@ -513,10 +529,10 @@ class LagrangeModel:
         self._q = tuple(q)
         self._qd = tuple(qi.diff(self.t) for qi in q)
         self._qdd = tuple(qi.diff(self.t, 2) for qi in q)
-        self._T = sp.sympify(kinetic)
-        self._V = sp.sympify(potential)
-        self._D = sp.sympify(dissipation)
-        self._P = sp.sympify(power)
+        self._T = _energy(kinetic, "kinetic")
+        self._V = _energy(potential, "potential")
+        self._D = _energy(dissipation, "dissipation")
+        self._P = _energy(power, "power")
         n = len(q)
         self._forces = sp.ImmutableMatrix(sp.zeros(n, 1) if forces is None
                                           else sp.Matrix(list(forces)))
@@ -529,6 +545,16 @@ class LagrangeModel:
             if qi not in funcs:
                 raise ValueError(f"the energies do not depend on the coordinate {qi}: T, V, "
                                  "Delta, Pi and the forces all leave it out")
+        rate_syms = [sp.Dummy() for _ in q]
+        Tv = self._T.xreplace(dict(zip(self._qd, rate_syms, strict=True)))
+        try:
+            degree = sp.Poly(Tv, *rate_syms).total_degree() if Tv != 0 else 0
+        except sp.PolynomialError:
+            degree = None
+        if degree is None or degree > 2:
+            raise ValueError("kinetic must be at most quadratic in the coordinates' rates (a "
+                             "mechanical kinetic energy T2 + T1 + T0); got "
+                             f"T = {self._T}")
         rates = set(self.qd)
         if not any(e.atoms(sp.Derivative) & rates for e in (self.T, self.D)):
             raise ValueError("kinetic (or, for a first-order model, dissipation) must depend on "
@@ -673,8 +699,19 @@ class LagrangeModel:
     def _values(self, *dicts):
         out = {}
         for d in dicts:
+            if d is not None and not isinstance(d, dict):
+                raise TypeError(f"parameters, inputs and equilibria are dicts of name or symbol "
+                                f"-> value; got {type(d).__name__}")
             for k, val in dict(d or {}).items():
-                out[self._key(k)] = sp.sympify(val)
+                try:
+                    v = sp.sympify(val)
+                except (sp.SympifyError, TypeError):
+                    raise TypeError(f"{k} must be a number or a sympy expression; got "
+                                    f"{val!r}") from None
+                if v.has(sp.nan, sp.oo, -sp.oo, sp.zoo) or (
+                        v.is_number and not v.free_symbols and not np.isfinite(complex(v))):
+                    raise ValueError(f"{k} must be finite; got {val!r}")
+                out[self._key(k)] = v
         return out
 
     # -- equations ------------------------------------------------------------------------

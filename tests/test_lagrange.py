@@ -315,3 +315,29 @@ def test_channels_are_named():
     assert [ch.name for ch in chans][:3] == ["u", "u_dot", "u_ddot"]
     assert {ch.kind for ch in chans} == {"motion", "force"}
 
+
+
+def test_non_finite_and_ill_typed_input_is_refused_by_name():
+    model, th, _ = pendulum()
+    good = {"m": 1.0, "l": 1.0, "g": 9.81, "c": 0.5}
+    for key, bad, exc, match in [
+        ("m", float("nan"), ValueError, r"m must be finite; got nan"),
+        ("g", float("inf"), ValueError, r"g must be finite; got inf"),
+        ("l", sp.zoo, ValueError, r"l must be finite; got zoo"),
+    ]:
+        with pytest.raises(exc, match=match):
+            model.linearize({"theta": 0.0}, {**good, key: bad})
+    with pytest.raises(ValueError, match=r"theta must be finite; got nan"):
+        model.linearize({"theta": float("nan")}, good)
+    with pytest.raises(TypeError, match=r"dicts of name or symbol -> value; got list"):
+        model.linearize({"theta": 0.0}, [1.0, 2.0])
+    with pytest.raises(TypeError, match=r"kinetic must be a sympy expression \(or 0\); got None"):
+        LagrangeModel([th], None, -sp.cos(th))
+    with pytest.raises(TypeError, match=r"kinetic must be a sympy expression, not a string"):
+        LagrangeModel([th], "m*v**2", -sp.cos(th))
+    with pytest.raises(ValueError, match=r"potential must be finite; it holds nan, oo or zoo"):
+        LagrangeModel([th], th.diff(t) ** 2, sp.oo * th)
+    for T in (th.diff(t) ** 3, sp.exp(th.diff(t))):
+        with pytest.raises(ValueError, match=r"kinetic must be at most quadratic in the "
+                                             r"coordinates' rates"):
+            LagrangeModel([th], T, -sp.cos(th))
