@@ -83,8 +83,16 @@ def _continuous(system):
         raise TypeError(
             "system must be a SecondOrderSystem, FirstOrderSystem, MultiDofSystem, "
             f"control.StateSpace or control.TransferFunction; got {type(system).__name__}")
+    if sys.nstates == 0:
+        raise ValueError("system has no states (a static gain): there is nothing to "
+                         "discretize or simulate")
     if not sys.isctime(strict=True):
         raise ValueError(f"system must be continuous-time; got dt = {sys.dt!r}")
+    for name in ("A", "B", "C", "D"):
+        M = np.asarray(getattr(sys, name), dtype=float)
+        if not np.all(np.isfinite(M)):
+            raise ValueError(f"system must have finite matrices; its {name} holds "
+                             f"{float(M[~np.isfinite(M)][0])!r}")
     return sys
 
 
@@ -137,8 +145,11 @@ def zoh(system, sampling_time):
     aug = np.zeros((n + m, n + m))
     aug[:n, :n] = A * T
     aug[:n, n:] = B * T
-    with _blas_threads():
+    with _blas_threads(), np.errstate(over="ignore", invalid="ignore"):
         e = linalg.expm(aug)
+    if not np.all(np.isfinite(e)):
+        raise ValueError(f"sampling_time {T!r} s is too long for this system: e^(A T) "
+                         "overflows")
     return e[:n, :n], e[:n, n:]
 
 

@@ -47,6 +47,20 @@ def _ratio_args(frequency_ratio, damping_ratio):
     return r0, z0, r, z
 
 
+# above this frequency ratio r^2 and (2 zeta r)^2 are evaluated in 1/r, which cannot overflow
+_LARGE_RATIO = 1e50
+
+
+def _large(r, z):
+    """For r > 1: s = 1/r, (s^2 - 1)^2 + (2 zeta s)^2 (the denominator times s^4), s^2 - 1 and
+    2 zeta s."""
+    with np.errstate(divide="ignore", under="ignore"):
+        s = 1.0 / r
+    sm1 = (s - 1.0) * (s + 1.0)
+    tzs = 2.0 * z * s
+    return s, sm1, tzs, sm1 * sm1 + tzs * tzs
+
+
 def _denominator(r, z):
     """(1 - r^2)^2 + (2 zeta r)^2, with 1 - r^2 as (1 - r)(1 + r)."""
     one_minus = (1.0 - r) * (1.0 + r)
@@ -89,6 +103,13 @@ def magnification_factor(frequency_ratio, damping_ratio):
     _v.broadcast(frequency_ratio=r0, damping_ratio=z0)  # shape check only
     # (1 - r^2)^2 + zeta^2 (4 r^2): the r-only factors first, then one pass over the
     # broadcast result, in place (a sweep over many zeta and r costs four array passes)
+    if np.any(r0 > _LARGE_RATIO):  # in s = 1/r: mu = s^2 / sqrt((s^2 - 1)^2 + (2 zeta s)^2)
+        r, z = _v.broadcast(frequency_ratio=r0, damping_ratio=z0)
+        s_, _, _, dl = _large(np.maximum(r, 1.0), z)
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
+            _, _, d = _denominator(r, z)
+            out = np.where(r > _LARGE_RATIO, s_ * s_ / np.sqrt(dl), 1.0 / np.sqrt(d))
+        return _v.finish(out, r0, z0)
     one_minus = (1.0 - r0) * (1.0 + r0)
     z2, r4, om2 = z0 * z0, 4.0 * r0 * r0, one_minus * one_minus
     shape = np.broadcast_shapes(z2.shape, r4.shape)
@@ -147,8 +168,15 @@ def phase_angle(frequency_ratio, damping_ratio):
     -172.40536
     """
     r0, z0, r, z = _ratio_args(frequency_ratio, damping_ratio)
-    one_minus, two_zr, _ = _denominator(r, z)
-    out = -np.arctan2(two_zr, one_minus)  # Eq. 2.160, quadrant-safe
+    if np.any(r > _LARGE_RATIO):  # atan2 of the arguments scaled by 1/r^2 > 0: the same angle
+        _, sm1, tzs, _ = _large(np.maximum(r, 1.0), z)
+        with np.errstate(over="ignore", invalid="ignore"):
+            one_minus, two_zr, _ = _denominator(r, z)
+        big = r > _LARGE_RATIO
+        out = -np.arctan2(np.where(big, tzs, two_zr), np.where(big, sm1, one_minus))
+    else:
+        one_minus, two_zr, _ = _denominator(r, z)
+        out = -np.arctan2(two_zr, one_minus)  # Eq. 2.160, quadrant-safe
     out = np.where((r == 1.0) & (z == 0.0), -np.pi / 2, out)
     return _v.finish(out, r0, z0)
 
@@ -187,9 +215,14 @@ def transmissibility(frequency_ratio, damping_ratio):
     1.0
     """
     r0, z0, r, z = _ratio_args(frequency_ratio, damping_ratio)
-    _, two_zr, d = _denominator(r, z)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        _, two_zr, d = _denominator(r, z)
         out = np.sqrt((1.0 + two_zr * two_zr) / d)  # Eq. 2.168
+    if np.any(r > _LARGE_RATIO):  # in s = 1/r: s sqrt((s^2 + 4 zeta^2) / ((s^2 - 1)^2 + 4 zeta^2 s^2))
+        s_, _, _, dl = _large(np.maximum(r, 1.0), z)
+        with np.errstate(under="ignore"):
+            large = s_ * np.sqrt((s_ * s_ + 4.0 * z * z) / dl)
+        out = np.where(r > _LARGE_RATIO, large, out)
     return _v.finish(out, r0, z0)
 
 

@@ -32,6 +32,10 @@ __all__ = [
 
 Convention = Literal["dft", "book"]
 
+#: Largest ``harmonics`` :func:`fourier_coefficients` integrates from a callable: each
+#: harmonic costs two adaptive quadratures.
+MAX_QUADRATURE_HARMONICS = 2000
+
 
 @dataclass(frozen=True, eq=False)
 class FourierCoefficients(Result):
@@ -123,7 +127,8 @@ def fourier_coefficients(f, period, harmonics, *, convention: Convention = "dft"
     period : float
         Period T, > 0 [s]
     harmonics : int
-        Number of harmonics K, >= 1; from N samples at most :math:`\lfloor N/2\rfloor` [-]
+        Number of harmonics K, >= 1; from N samples at most :math:`\lfloor N/2\rfloor`,
+        from a callable at most :data:`MAX_QUADRATURE_HARMONICS` [-]
     convention : {"dft", "book"}, optional
         How samples are turned into coefficients; validated for a callable too, whose
         coefficients are exact and the same under either convention. ``"dft"``: the
@@ -175,6 +180,10 @@ def fourier_coefficients(f, period, harmonics, *, convention: Convention = "dft"
     if isinstance(harmonics, bool) or not isinstance(harmonics, (int, np.integer)) or harmonics < 1:
         raise ValueError(f"harmonics must be a whole number >= 1; got {harmonics!r}")
     K = int(harmonics)
+    if callable(f) and K > MAX_QUADRATURE_HARMONICS:
+        raise ValueError(f"harmonics must be at most {MAX_QUADRATURE_HARMONICS} for a callable "
+                         f"(two adaptive quadratures each); got {K}: sample f instead, whose "
+                         "coefficients come from one FFT")
     start = _v.scalar(t0, "t0")
     w0 = 2.0 * np.pi / T
     conv = _convention(convention)

@@ -356,3 +356,16 @@ def test_simulate_leaves_the_blas_threads_alone():
     np.testing.assert_allclose(r.outputs, discrete.simulate(s, 1e-3, np.ones((2, 300))).outputs,
                                rtol=1e-13)
 
+
+
+def test_systems_that_cannot_be_discretized_are_refused():
+    import control as ct
+
+    with pytest.raises(ValueError, match=r"system has no states \(a static gain\)"):
+        discrete.zoh(ct.tf([2.0], [1.0]), 0.1)
+    bad = ct.ss([[0.0, 1.0], [np.nan, -1.0]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]])
+    with pytest.raises(ValueError, match=r"system must have finite matrices; its A holds nan"):
+        discrete.simulate(bad, 0.1, np.ones(5))
+    unstable = ct.ss([[5.0]], [[1.0]], [[1.0]], [[0.0]])
+    with pytest.raises(ValueError, match=r"sampling_time 1000.0 s is too long for this system"):
+        discrete.zoh(unstable, 1000.0)

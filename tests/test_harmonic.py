@@ -363,3 +363,17 @@ def test_large_sweeps_equal_small_ones_exactly():
     flat = harmonic.magnification_factor(np.logspace(-2, 2, 70001), 0.05)
     np.testing.assert_array_equal(flat[:100], harmonic.magnification_factor(
         np.logspace(-2, 2, 70001)[:100], 0.05))
+
+
+@pytest.mark.parametrize("r", [1e40, 1e60, 1e120, 1e150])
+@pytest.mark.parametrize("zeta", [0.0, 0.1, 0.5])
+def test_huge_frequency_ratios_stay_finite_and_exact(r, zeta):
+    import mpmath as mp
+
+    with mp.workdps(50):
+        R, Z = mp.mpf(r), mp.mpf(zeta)
+        d = (1 - R**2) ** 2 + (2 * Z * R) ** 2
+        mu, tr = 1 / mp.sqrt(d), mp.sqrt((1 + (2 * Z * R) ** 2) / d)
+    assert harmonic.magnification_factor(r, zeta) == pytest.approx(float(mu), rel=1e-14)
+    assert harmonic.transmissibility(r, zeta) == pytest.approx(float(tr), rel=1e-14)
+    assert np.isfinite(harmonic.phase_angle(r, zeta))

@@ -253,3 +253,8 @@ def test_bad_input():
         periodic.periodic_response(SecondOrderSystem(1.0, 0.1, 4.0), np.ones(8), 1.0, 0.0)
     with pytest.raises(ValueError, match=r"a first-order system needs rate > 0"):
         periodic.periodic_response(FirstOrderSystem(-1.0), np.ones(8), 1.0, 0.0, harmonics=2)
+
+
+def test_harmonics_of_a_callable_are_bounded():
+    with pytest.raises(ValueError, match=r"harmonics must be at most 2000 for a callable"):
+        periodic.fourier_coefficients(np.cos, 2 * np.pi, 10**9)
