@@ -347,7 +347,13 @@ def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
     if cycles is not None and (isinstance(cycles, bool) or not isinstance(cycles, (int, np.integer))
                                or cycles < 1):
         raise ValueError(f"cycles must be a whole number >= 1; got {cycles!r}")
+    _check_uniform(t)
+    # times from the record's start and the record less its median: epoch time stamps and
+    # large static offsets keep their digits
+    t0, level = float(t[0]), float(np.median(x))
+    t, x = t - t0, x - level
     period, offset, noise = _decay_period(t, x)
+    offset += level
     ext = _extremes(t, x, period, noise)
     if cycles is None:
         delta, delta_std, method = _decrement_by_least_squares(ext)
@@ -364,7 +370,8 @@ def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
         damping_ratio_std=dz, damped_frequency=wd,
         natural_frequency=wd / math.sqrt((1 - zeta) * (1 + zeta)), offset=float(offset),
         peaks_used=int(ext.times.size if cycles is None else 2), method=method,
-        peak_times=ext.times, peak_values=ext.amplitudes * ext.first_sign * (-1.0) ** ext.index)
+        peak_times=ext.times + t0,
+        peak_values=ext.amplitudes * ext.first_sign * (-1.0) ** ext.index)
 
 
 _USE_THE_FIT = "; fit_free_decay fits the closed form and handles every regime"
@@ -380,6 +387,18 @@ class _Extremes(NamedTuple):
     std: np.ndarray
     first_sign: float
     period: float
+
+
+def _check_uniform(t):
+    h = np.diff(t)
+    med = float(np.median(h))
+    worst = float(np.max(np.abs(h - med)))
+    if worst > 1e-3 * med:
+        i = int(np.argmax(np.abs(h - med)))
+        raise ValueError(f"t must be uniformly sampled for the decrement (its period estimate "
+                         f"and windows count samples): steps range from {float(h.min())!r} to "
+                         f"{float(h.max())!r} s (worst at index {i}); fit_free_decay takes "
+                         "any time stamps")
 
 
 def _decay_period(t, x):
@@ -527,6 +546,8 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     from . import sdof
 
     t, x = _record(t, x)
+    level = float(np.median(x))  # a large static offset keeps its digits out of the fit
+    x = x - level
     tt = t - t[0]
 
     M = np.empty((tt.size, 3))
@@ -552,7 +573,12 @@ def fit_free_decay(t, x) -> FreeDecayFit:
         return M @ project(M) - x
 
     def prony_start():
-        pr = _prony(t, x)
+        h = np.diff(tt)
+        if np.max(np.abs(h - np.median(h))) > 1e-3 * np.median(h):  # non-uniform: resample
+            grid = np.linspace(0.0, tt[-1], tt.size)
+            pr = _prony(grid, np.interp(grid, tt, x))
+        else:
+            pr = _prony(tt, x)
         if pr is not None and np.all(np.isfinite(pr[0])):
             lam = pr[0]
             wn0 = float(np.sqrt(np.abs(lam[0] * lam[1])))
@@ -619,10 +645,12 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     if not wn_std <= 0.2 * wn:
         doubts.append(f"the record does not determine the natural frequency (standard "
                       f"deviation {wn_std:.3g} against {wn:.3g} rad/s)")
+    if best.status == 0:
+        doubts.append("the search stopped at its limit of 500 evaluations, not at an optimum")
     quality = _flag("fit_free_decay", doubts)
     return FreeDecayFit(natural_frequency=wn, natural_frequency_std=wn_std, damping_ratio=zeta,
                         damping_ratio_std=z_std, x0=float(coef[0]), v0=float(coef[1]),
-                        offset=float(coef[2]), regime=regime,
+                        offset=float(coef[2]) + level, regime=regime,
                         residual_rms=float(math.sqrt(np.mean(r * r))),
                         r_squared=r2, samples=int(x.size), quality=quality)
 
@@ -671,6 +699,11 @@ def _frf_data(frequency, frf, hz, complex_required=False):
                          f"{float(w[i])!r} and frequency[{i + 1}] = {float(w[i + 1])!r}")
     if w[0] < 0:
         raise ValueError(f"frequency must be >= 0; got {float(w[0])!r}")
+    mag = np.abs(H)
+    if not np.any(mag > 0):
+        raise ValueError("frf is zero everywhere: there is no response to identify")
+    if np.ptp(mag) <= 1e-12 * float(np.max(mag)):
+        raise ValueError("frf has a constant magnitude: there is no resonance to identify")
     return (2 * np.pi * w if hz else w), H
 
 
@@ -888,6 +921,8 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
     if not rel <= 0.3:
         doubts.append(f"the single mode leaves a relative residual of {rel:.3g} (another mode "
                       "in the band, or noise): narrow the band around one peak")
+    if best.status == 0:
+        doubts.append("the search stopped at its limit of 2000 evaluations, not at an optimum")
     quality = _flag("fit_frf", doubts)
     return FRFFit(natural_frequency=wn, damping_ratio=zeta, modal_constant=A, kind=kind,
                   relative_residual=rel, r_squared=r2, samples=int(w.size), quality=quality)

@@ -825,6 +825,9 @@ def design_isolator(excitation_frequency, max_transmissibility, mass, *,
     m = _v.scalar(mass, "mass", _v.positive)
     z = _v.scalar(damping_ratio, "damping_ratio", _v.nonnegative)
     t2, z2 = T * T, z * z
+    if t2 < 1e-280:
+        raise ValueError(f"max_transmissibility must be at least 1e-140 (the frequency ratio "
+                         f"it needs, about 1/sqrt(T), must stay representable); got {T!r}")
     roots = _quadratic_roots((4 * z2 * t2 - 2 * t2 - 4 * z2) / t2, (t2 - 1) / t2)
     u = max(roots)
     r = math.sqrt(u)

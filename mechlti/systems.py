@@ -40,8 +40,14 @@ _TINY = np.finfo(float).tiny
 
 
 def _outputs(output) -> tuple[str, ...]:
-    names = (output,) if isinstance(output, str) else tuple(output)
     allowed = get_args(Output)
+    if isinstance(output, str):
+        names = (output,)
+    elif np.iterable(output) and not isinstance(output, bytes):
+        names = tuple(output)
+    else:
+        raise TypeError(f"output must be one of {allowed} or a sequence of them; got "
+                        f"{type(output).__name__} {output!r}")
     if not names:
         raise ValueError(f"output must name at least one of {allowed}; got an empty sequence")
     for name in names:
