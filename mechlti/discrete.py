@@ -145,6 +145,14 @@ def zoh(system, sampling_time):
     aug = np.zeros((n + m, n + m))
     aug[:n, :n] = A * T
     aug[:n, n:] = B * T
+    scale = float(np.max(np.sum(np.abs(A), axis=0))) * T if A.size else 0.0
+    if scale > 1e8:  # scaling and squaring errs by about 1e-16 ||A|| T on a mode that rings
+        lam = np.linalg.eigvals(A)
+        ringing = (np.abs(lam.imag) * T > 1e8) & (-lam.real * T < 745.0)
+        if ringing.any():
+            raise ValueError(f"sampling_time {T!r} s spans {float(np.max(np.abs(lam.imag)) * T):.3g} "
+                             "radians of a mode that has not decayed: e^(A T) cannot be "
+                             "computed to useful accuracy there; use a shorter sampling time")
     with _blas_threads(), np.errstate(over="ignore", invalid="ignore"):
         e = linalg.expm(aug)
     if not np.all(np.isfinite(e)):

@@ -156,6 +156,10 @@ def _uff_58(path, record, func_types, what):
     y = np.asarray(s.get("data"))
     if x.shape != y.shape or x.ndim != 1 or x.size == 0:
         raise ValueError(f"{path}: record {record} has {x.size} abscissae and {y.size} values")
+    n = s.get("num_pts")
+    if n is not None and int(n) != y.size:
+        raise ValueError(f"{path}: record {record}'s header says {int(n)} points but it holds "
+                         f"{y.size} values: a truncated or edited file")
     return x, y
 
 

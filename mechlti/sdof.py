@@ -91,15 +91,17 @@ def _phi2(z: np.ndarray) -> np.ndarray:
     return out
 
 
-def _series(zeta: np.ndarray, tau: np.ndarray, order: int) -> np.ndarray:
+def _series(zeta: np.ndarray, tau: np.ndarray, order: int, normalized: bool = False
+            ) -> np.ndarray:
     """Taylor series of the dimensionless step (order 0) or ramp (order 1) response.
 
     Solves y'' + 2 zeta y' + y = tau**order / order!, y(0) = y'(0) = 0, term by term:
-    a_{k+1} = -(2 zeta k a_k + a_{k-1}) / ((k + 1) k).
+    a_{k+1} = -(2 zeta k a_k + a_{k-1}) / ((k + 1) k). ``normalized``: the series divided by
+    tau**(order + 2) (the recurrence is the same), which does not underflow for tiny tau.
     """
     k0 = order + 2
     prev = np.zeros_like(tau)
-    cur = tau**k0 / special.factorial(k0)
+    cur = (np.ones_like(tau) if normalized else tau**k0) / special.factorial(k0)
     total = cur.copy()
     for k in range(k0, k0 + _SERIES_TERMS):
         nxt = -(2.0 * zeta * k * cur * tau + prev * tau * tau) / ((k + 1) * k)
@@ -144,6 +146,10 @@ class _Kernel:
                 self.q[o] = e1 * to * special.exprel(-2.0 * rho * to)  # e^{-zeta tau} sinh/rho
                 self.fast[o] = fast
                 self._rho, self._fastv, self._slow, self._e1, self._e2 = rho, fast, slow, e1, e2
+        late = ~np.isfinite(tau)  # a damped response long decayed (see _phase)
+        if late.any():
+            self.p[late] = 0.0
+            self.q[late] = 0.0
         self.modal = zeta >= _MODAL_ZETA  # subset of `over`
         self._modal_in_over = self.modal[o]
 
@@ -206,17 +212,46 @@ def _causal(kind: str, natural_frequency, damping_ratio, t):
     out = np.zeros(t.shape)
     on = t >= 0.0
     if on.any():
-        w = wn[on]
-        k = _Kernel(zeta[on], w * t[on])
-        if kind == "impulse":
-            out[on] = k.q / w
-        elif kind == "step":
-            out[on] = k.step() / (w * w)
-        elif kind == "ramp":
-            out[on] = k.ramp() / (w * w * w)
-        else:  # doublet
-            out[on] = k.phi22()
+        w, z, tt = wn[on], zeta[on], t[on]
+        tau = _phase(w, z, tt)
+        k = _Kernel(z, tau)
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            if kind == "impulse":
+                res = k.q / w
+            elif kind == "step":
+                res = k.step() / (w * w)
+            elif kind == "ramp":
+                res = k.ramp() / (w * w * w)
+            else:  # doublet
+                res = k.phi22()
+        if kind in ("step", "ramp"):
+            # small tau: t^2 (t^3) times the normalised series, which cannot underflow when
+            # wn is tiny; long after the start of a damped response: the limits
+            small = np.abs(k.fast * tau) < _SERIES_LIMIT
+            if small.any():
+                order = 0 if kind == "step" else 1
+                res[small] = tt[small] ** (order + 2) * _series(z[small], tau[small], order,
+                                                                 normalized=True)
+            late = ~np.isfinite(tau)
+            if late.any():
+                res[late] = (1.0 / (w[late] * w[late]) if kind == "step" else
+                             tt[late] / (w[late] * w[late]) - 2.0 * z[late] / w[late] ** 3)
+        out[on] = res
     return _v.finish(out.reshape(shape), wn0, zeta0, t0)
+
+
+def _phase(wn, zeta, t):
+    """wn t, refusing an undamped response whose phase overflows (a damped one has decayed
+    there: the kernels take their limits)."""
+    with np.errstate(over="ignore"):
+        tau = wn * t
+    bad = ~np.isfinite(tau) & (zeta == 0)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ValueError(f"natural_frequency * t overflows for an undamped system "
+                         f"(natural_frequency {float(wn[i])!r}, t {float(t[i])!r}): its phase "
+                         "is not representable")
+    return tau
 
 
 # ----------------------------------------------------------------------------------------
@@ -276,7 +311,7 @@ def transition_matrix(natural_frequency, damping_ratio, t) -> np.ndarray:
     wn, zeta, t = _v.broadcast(natural_frequency=wn0, damping_ratio=zeta0, t=t0)
     shape = t.shape
     wn, zeta, t = wn.ravel(), zeta.ravel(), t.ravel()
-    k = _Kernel(zeta, wn * t)
+    k = _Kernel(zeta, _phase(wn, zeta, t))
     out = np.empty(t.shape + (2, 2))
     out[:, 0, 0] = k.phi11()  # Eqs. 2.22a, 2.24a, 2.25a
     out[:, 0, 1] = k.q / wn
@@ -338,7 +373,7 @@ def free_response(natural_frequency, damping_ratio, t, x0, v0, *, derivative: in
     on = t >= 0.0
     if on.any():
         w = wn[on]
-        k = _Kernel(zeta[on], w * t[on])
+        k = _Kernel(zeta[on], _phase(w, zeta[on], t[on]))
         if derivative == 0:
             out[on] = k.phi11() * x0a[on] + k.q / w * v0a[on]  # Eq. 2.23a
         else:

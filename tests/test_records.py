@@ -151,3 +151,18 @@ def test_cli_identify_errors_leave_nothing(tmp_path):
     r = run("identify", "decay", str(flat))
     assert r.returncode != 0
     assert r.stderr == "mechlti: error: x is constant: there is no response to identify\n"
+
+
+@pytest.mark.parametrize("claimed", [3000, 10])
+def test_uff_header_that_disagrees_with_its_data_is_refused(tmp_path, decay, claimed):
+    p = tmp_path / "edited.uff"
+    write_uff(p, [(1, *decay, "decay")])
+    lines = p.read_text().splitlines(keepends=True)
+    i = next(k for k, line in enumerate(lines) if line.split()[:2] == ["4", "1601"])
+    lines[i] = lines[i].replace("      1601", f"{claimed:>10d}", 1)
+    p.write_text("".join(lines))
+    with pytest.raises(ValueError, match=r"edited.uff: (record 0's header says "
+                                         rf"{claimed} points but it holds 1601 values|not a "
+                                         r"readable UFF file)"):
+        records.read_time_record(p)
+
