@@ -25,12 +25,16 @@ def as_real(value, name: str) -> np.ndarray:
     """``value`` as a float array; ``TypeError`` naming ``name`` for non-real input."""
     if isinstance(value, (str, bytes)) or value is None:
         raise TypeError(f"{name} must be a real number or array of real numbers; got {value!r}")
+    if isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be a real number, not a boolean; got {value!r}")
     if isinstance(value, numbers.Complex) and not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be real; got complex value {value!r}")
     arr = np.asarray(value)
     if arr.dtype.kind == "c":
         raise TypeError(f"{name} must be real; got a complex array")
-    if arr.dtype.kind not in "biuf":
+    if arr.dtype.kind == "b":
+        raise TypeError(f"{name} must be real numbers, not booleans; got an array of booleans")
+    if arr.dtype.kind not in "iuf":
         raise TypeError(
             f"{name} must be a real number or array of real numbers; got {type(value).__name__}"
         )
@@ -97,6 +101,20 @@ def broadcast(**arrays: np.ndarray) -> tuple[np.ndarray, ...]:
     except ValueError:
         shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in arrays.items())
         raise ValueError(f"arguments cannot be broadcast together: {shapes}") from None
+
+
+def in_range(what: str, compute, **named: np.ndarray) -> np.ndarray:
+    """``compute(*named.values())`` with floating-point warnings silenced, refusing a result that
+    leaves the float64 range: the ``ValueError`` names ``what`` and the first offending inputs."""
+    with np.errstate(all="ignore"):
+        result = np.asarray(compute(*named.values()), dtype=float)
+    bad = ~np.isfinite(result)
+    if bad.any():
+        at = np.unravel_index(int(np.argmax(bad)), bad.shape)
+        args = ", ".join(f"{k}={float(np.broadcast_to(v, bad.shape)[at])!r}"
+                         for k, v in named.items())
+        raise ValueError(f"{what} is outside the float64 range (about 1.8e308) for {args}")
+    return result
 
 
 def finish(result: np.ndarray, *inputs: np.ndarray):

@@ -185,7 +185,9 @@ def hysteretic_coefficient(energy_per_cycle, amplitude):
     e = _v.nonnegative(energy_per_cycle, "energy_per_cycle")
     a = _v.positive(amplitude, "amplitude")
     e, a = _v.broadcast(energy_per_cycle=e, amplitude=a)
-    return _v.finish(e / (a * a), e, a)
+    out = _v.in_range("hysteretic_coefficient", lambda e, a: e / a / a,
+                      energy_per_cycle=e, amplitude=a)
+    return _v.finish(out, e, a)
 
 
 def energy_per_cycle(damping, frequency, amplitude):
@@ -218,7 +220,9 @@ def energy_per_cycle(damping, frequency, amplitude):
     w = _v.nonnegative(frequency, "frequency")
     m = _v.nonnegative(amplitude, "amplitude")
     c, w, m = _v.broadcast(damping=c, frequency=w, amplitude=m)
-    return _v.finish(np.pi * c * w * m * m, c, w, m)  # Eq. 2.155
+    out = _v.in_range("energy_per_cycle", lambda c, w, m: np.pi * c * w * m * m,  # Eq. 2.155
+                      damping=c, frequency=w, amplitude=m)
+    return _v.finish(out, c, w, m)
 
 
 def damping_from_energy(energy_per_cycle, frequency, amplitude):
@@ -255,7 +259,9 @@ def damping_from_energy(energy_per_cycle, frequency, amplitude):
     w = _v.positive(frequency, "frequency")
     m = _v.positive(amplitude, "amplitude")
     e, w, m = _v.broadcast(energy_per_cycle=e, frequency=w, amplitude=m)
-    return _v.finish(e / (np.pi * w * m * m), e, w, m)
+    out = _v.in_range("damping", lambda e, w, m: e / (np.pi * w) / m / m,
+                      energy_per_cycle=e, frequency=w, amplitude=m)
+    return _v.finish(out, e, w, m)
 
 
 def hysteretic_equivalent_damping(hysteretic_coefficient, frequency):
@@ -286,7 +292,9 @@ def hysteretic_equivalent_damping(hysteretic_coefficient, frequency):
     a = _v.nonnegative(hysteretic_coefficient, "hysteretic_coefficient")
     w = _v.positive(frequency, "frequency")
     a, w = _v.broadcast(hysteretic_coefficient=a, frequency=w)
-    return _v.finish(a / (np.pi * w), a, w)  # Eq. 1.41
+    out = _v.in_range("equivalent damping", lambda a, w: a / np.pi / w,  # Eq. 1.41
+                      hysteretic_coefficient=a, frequency=w)
+    return _v.finish(out, a, w)
 
 
 
@@ -322,5 +330,7 @@ def coulomb_equivalent_damping(friction_force, frequency, amplitude):
     w = _v.positive(frequency, "frequency")
     a = _v.positive(amplitude, "amplitude")
     fr, w, a = _v.broadcast(friction_force=fr, frequency=w, amplitude=a)
-    return _v.finish(4.0 * fr / (np.pi * w * a), fr, w, a)
+    out = _v.in_range("equivalent damping", lambda f, w, a: 4.0 * f / (np.pi * w) / a,
+                      friction_force=fr, frequency=w, amplitude=a)
+    return _v.finish(out, fr, w, a)
 

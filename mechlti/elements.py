@@ -54,7 +54,8 @@ def axial_stiffness(area, youngs_modulus, length):
     10000000.0
     """
     named, (A, E, L) = _positives(area=area, youngs_modulus=youngs_modulus, length=length)
-    return _v.finish(A * E / L, *named.values())
+    out = _v.in_range("axial stiffness", lambda A, E, L: A * E / L, **named)
+    return _v.finish(out, *named.values())
 
 
 def cantilever_stiffness(youngs_modulus, second_moment, length):
@@ -81,7 +82,8 @@ def cantilever_stiffness(youngs_modulus, second_moment, length):
     """
     named, (E, inertia, L) = _positives(youngs_modulus=youngs_modulus,
                                         second_moment=second_moment, length=length)
-    return _v.finish(3.0 * E * inertia / L**3, *named.values())
+    out = _v.in_range("cantilever stiffness", lambda E, i, L: 3.0 * E * i / L / L / L, **named)
+    return _v.finish(out, *named.values())
 
 
 def torsional_stiffness(shear_modulus, torsion_constant, length):
@@ -108,7 +110,8 @@ def torsional_stiffness(shear_modulus, torsion_constant, length):
     """
     named, (G, J, L) = _positives(shear_modulus=shear_modulus, torsion_constant=torsion_constant,
                                   length=length)
-    return _v.finish(G * J / L, *named.values())
+    out = _v.in_range("torsional stiffness", lambda G, J, L: G * J / L, **named)
+    return _v.finish(out, *named.values())
 
 
 def circular_shaft_stiffness(shear_modulus, radius, length):
@@ -134,7 +137,9 @@ def circular_shaft_stiffness(shear_modulus, radius, length):
     1256.637
     """
     named, (G, a, L) = _positives(shear_modulus=shear_modulus, radius=radius, length=length)
-    return _v.finish(np.pi * G * a**4 / (2.0 * L), *named.values())
+    out = _v.in_range("torsional stiffness",
+                      lambda G, a, L: np.pi * G * a * a * a * a / (2.0 * L), **named)
+    return _v.finish(out, *named.values())
 
 
 def _belleville_args(deflection, cone_height, thickness, reference_force):
@@ -256,7 +261,8 @@ def _elements(values):
     if len(values) == 1 and np.ndim(values[0]) == 1:
         values = tuple(values[0])
     if len(values) == 0:
-        raise ValueError("at least one element is needed; got none")
+        raise ValueError("elements must hold at least one stiffness or damping coefficient; "
+                         "got none")
     return [_v.nonnegative(v, f"element {i}") for i, v in enumerate(values)]
 
 

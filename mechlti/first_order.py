@@ -38,13 +38,17 @@ def _unit(kind, rate, t):
     out = np.zeros(t.shape)
     on = t >= 0.0
     ao, to = a[on], t[on]
-    with np.errstate(over="ignore"):
+    with np.errstate(over="ignore", invalid="ignore"):
         if kind == "impulse":
             out[on] = np.exp(-ao * to)  # Eq. 2.42b
         elif kind == "step":
             out[on] = to * special.exprel(-ao * to)  # Eq. 2.60c
         else:
-            out[on] = to * to * _phi2(-ao * to)  # Eq. 2.62 (corrected)
+            out[on] = to * (to * _phi2(-ao * to))  # Eq. 2.62 (corrected)
+    if not np.all(np.isfinite(out)):  # a growing (rate < 0) response past 1.8e308
+        i = int(np.argmax(~np.isfinite(out)))
+        raise ValueError(f"the {kind} response is outside the float64 range (about 1.8e308) "
+                         f"for rate={float(a.flat[i])!r}, t={float(t.flat[i])!r}")
     return _v.finish(out, a0, t0)
 
 

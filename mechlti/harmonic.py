@@ -168,15 +168,12 @@ def phase_angle(frequency_ratio, damping_ratio):
     -172.40536
     """
     r0, z0, r, z = _ratio_args(frequency_ratio, damping_ratio)
-    if np.any(r > _LARGE_RATIO):  # atan2 of the arguments scaled by 1/r^2 > 0: the same angle
-        _, sm1, tzs, _ = _large(np.maximum(r, 1.0), z)
-        with np.errstate(over="ignore", invalid="ignore"):
-            one_minus, two_zr, _ = _denominator(r, z)
-        big = r > _LARGE_RATIO
-        out = -np.arctan2(np.where(big, tzs, two_zr), np.where(big, sm1, one_minus))
-    else:
-        one_minus, two_zr, _ = _denominator(r, z)
-        out = -np.arctan2(two_zr, one_minus)  # Eq. 2.160, quadrant-safe
+    # Eq. 2.160, quadrant-safe: atan2(2 zeta r, 1 - r^2), both arguments divided by
+    # max(1, r) max(1, r, zeta) > 0 (the same angle), so neither can overflow
+    a = np.maximum(r, 1.0)
+    b = np.maximum(a, z)
+    with np.errstate(under="ignore"):
+        out = -np.arctan2(2.0 * (z / b) * (r / a), ((1.0 - r) / a) * ((1.0 + r) / b))
     out = np.where((r == 1.0) & (z == 0.0), -np.pi / 2, out)
     return _v.finish(out, r0, z0)
 
@@ -215,13 +212,25 @@ def transmissibility(frequency_ratio, damping_ratio):
     1.0
     """
     r0, z0, r, z = _ratio_args(frequency_ratio, damping_ratio)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        _, two_zr, d = _denominator(r, z)
-        out = np.sqrt((1.0 + two_zr * two_zr) / d)  # Eq. 2.168
-    if np.any(r > _LARGE_RATIO):  # in s = 1/r: s sqrt((s^2 + 4 zeta^2) / ((s^2 - 1)^2 + 4 zeta^2 s^2))
-        s_, _, _, dl = _large(np.maximum(r, 1.0), z)
-        with np.errstate(under="ignore"):
-            large = s_ * np.sqrt((s_ * s_ + 4.0 * z * z) / dl)
+    # Eq. 2.168 as hypot(1, x) / hypot(1 - r^2, x), x = 2 zeta r; for x >= 1 both divided by
+    # x, with (1 - r^2)/x formed as ((1 - r)/(2 zeta)) ((1 + r)/r), so huge zeta cannot overflow
+    rm = np.minimum(r, _LARGE_RATIO)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
+        x = 2.0 * z * rm
+        out = np.hypot(1.0, x) / np.hypot((1.0 - rm) * (1.0 + rm), x)
+        big = x >= 1.0
+        if big.any():
+            yx = ((1.0 - rm) / (2.0 * z)) * ((1.0 + rm) / rm)
+            out = np.where(big, np.hypot(1.0 / x, 1.0) / np.hypot(yx, 1.0), out)
+    if np.any(r > _LARGE_RATIO):
+        # in s = 1/r: s hypot(s, 2 zeta) / hypot(s^2 - 1, 2 zeta s), divided by 2 zeta when
+        # zeta > 0; s^2 / (1 - s^2) when zeta = 0
+        with np.errstate(divide="ignore", under="ignore", invalid="ignore"):
+            s_ = 1.0 / np.maximum(r, 1.0)
+            sm1 = (s_ - 1.0) * (s_ + 1.0)
+            zp = np.where(z > 0.0, z, 1.0)
+            damped = s_ * np.hypot(s_ / zp / 2.0, 1.0) / np.hypot(sm1 / zp / 2.0, s_)
+            large = np.where(z > 0.0, damped, s_ * s_ / -sm1)
         out = np.where(r > _LARGE_RATIO, large, out)
     return _v.finish(out, r0, z0)
 
@@ -252,7 +261,9 @@ def transmissibility_phase(frequency_ratio, damping_ratio):
     -45.0
     """
     r0, z0, r, z = _ratio_args(frequency_ratio, damping_ratio)
-    out = np.arctan(2.0 * z * r) + np.asarray(phase_angle(r, z))  # Eq. 2.167
+    with np.errstate(over="ignore"):  # arctan(inf) = pi/2 is the limit
+        lead = np.arctan(2.0 * z * r)
+    out = lead + np.asarray(phase_angle(r, z))  # Eq. 2.167
     return _v.finish(out, r0, z0)
 
 

@@ -56,6 +56,9 @@ def _fraction(value, name: str) -> float:
     x = _v.scalar(value, name, _v.positive)
     if not x < 1:
         raise ValueError(f"{name} must be in (0, 1); got {x!r}")
+    if x < 1e-12:
+        raise ValueError(f"{name} must be at least 1e-12 (a tolerance below rounding cannot be "
+                         f"designed for); got {x!r}")
     return x
 
 

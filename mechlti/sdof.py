@@ -87,7 +87,8 @@ def _phi2(z: np.ndarray) -> np.ndarray:
     out[small] = acc
     zl = z[~small]
     with np.errstate(over="ignore", invalid="ignore"):
-        out[~small] = (np.expm1(zl) - zl) / (zl * zl)
+        # (e^z - 1)/z - 1, over z: no z**2 to overflow, and the limit 0 at z = -inf
+        out[~small] = (np.expm1(zl) / zl - 1.0) / zl
     return out
 
 
@@ -183,10 +184,13 @@ class _Kernel:
     def ramp(self) -> np.ndarray:
         """wn**3 times the unit ramp response (Eqs. 2.81, 2.82 corrected, 2.83a)."""
         z = self.zeta
-        out = self.tau - 2.0 * z + 2.0 * z * self.p + (2.0 * z * z - 1.0) * self.q
+        with np.errstate(over="ignore", invalid="ignore"):  # the modal rows are replaced below
+            out = self.tau - 2.0 * z + 2.0 * z * self.p + (2.0 * z * z - 1.0) * self.q
         if self.modal.any():
             rho, fast, slow, _, _, tm = self._modal_parts()
-            out[self.modal] = tm * tm * (_phi2(-slow * tm) - _phi2(-fast * tm)) / (2.0 * rho)
+            with np.errstate(over="ignore"):  # fast tm = inf: phi_2 takes its limit 0
+                a, b = _phi2(-slow * tm), _phi2(-fast * tm)
+            out[self.modal] = (tm * (tm * a) - tm * (tm * b)) / rho / 2.0
         self._apply_series(out, 1)
         return out
 
@@ -219,23 +223,31 @@ def _causal(kind: str, natural_frequency, damping_ratio, t):
             if kind == "impulse":
                 res = k.q / w
             elif kind == "step":
-                res = k.step() / (w * w)
+                res = k.step() / w / w
             elif kind == "ramp":
-                res = k.ramp() / (w * w * w)
+                res = k.ramp() / w / w / w
             else:  # doublet
                 res = k.phi22()
         if kind in ("step", "ramp"):
             # small tau: t^2 (t^3) times the normalised series, which cannot underflow when
             # wn is tiny; long after the start of a damped response: the limits
-            small = np.abs(k.fast * tau) < _SERIES_LIMIT
+            with np.errstate(over="ignore"):
+                small = np.abs(k.fast * tau) < _SERIES_LIMIT
             if small.any():
                 order = 0 if kind == "step" else 1
-                res[small] = tt[small] ** (order + 2) * _series(z[small], tau[small], order,
-                                                                 normalized=True)
-            late = ~np.isfinite(tau)
+                ts = tt[small]
+                with np.errstate(over="ignore"):  # t^2 (t^3) times it, as t (t (t s))
+                    ser = ts * _series(z[small], tau[small], order, normalized=True)
+                    res[small] = ts * (ts * ser) if order else ts * ser
+            # the slowest decay rate over wn; past e^-1000 the transient is below every float
+            with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+                rate = np.where(z < 1.0, z, 1.0 / (z + np.sqrt(np.maximum(z * z - 1.0, 0.0))))
+                late = ~np.isfinite(tau) | (rate * tau > 1000.0)
             if late.any():
-                res[late] = (1.0 / (w[late] * w[late]) if kind == "step" else
-                             tt[late] / (w[late] * w[late]) - 2.0 * z[late] / w[late] ** 3)
+                wl = w[late]
+                with np.errstate(over="ignore", under="ignore"):
+                    res[late] = (1.0 / wl / wl if kind == "step" else
+                                 tt[late] / wl / wl - 2.0 * z[late] / wl / wl / wl)
         out[on] = res
     return _v.finish(out.reshape(shape), wn0, zeta0, t0)
 

@@ -933,9 +933,9 @@ def peak_factor(zero_crossing_rate, duration):
     nu = _v.positive(zero_crossing_rate, "zero_crossing_rate")
     T = _v.positive(duration, "duration")
     nu, T = _v.broadcast(zero_crossing_rate=nu, duration=T)
-    n = nu * T
-    if np.any(n <= 1.0):
+    log_n = np.log(nu) + np.log(T)  # ln(nu0 T) without overflowing the product
+    if np.any(log_n <= 0.0):
         raise ValueError(f"zero_crossing_rate * duration must be > 1 (at least one cycle); got "
-                         f"{float(np.min(n))!r}")
-    L = np.sqrt(2.0 * np.log(n))
+                         f"{float(np.exp(np.min(log_n)))!r}")
+    L = np.sqrt(2.0 * log_n)
     return _v.finish(L + np.euler_gamma / L, nu, T)

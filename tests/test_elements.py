@@ -55,7 +55,8 @@ def test_arrays_broadcast_and_zero():
     out = elements.in_series(np.array([1.0, 2.0]), 2.0)
     np.testing.assert_allclose(out, [2 / 3, 1.0])
     assert elements.in_series(0.0, 5.0) == 0.0
-    with pytest.raises(ValueError, match=r"at least one element is needed"):
+    with pytest.raises(ValueError, match=r"elements must hold at least one stiffness or "
+                                         r"damping coefficient; got none"):
         elements.in_parallel()
     with pytest.raises(ValueError, match=r"element 1 must be finite and >= 0; got -2.0"):
         elements.in_series(1.0, -2.0)

@@ -65,3 +65,13 @@ def test_first_order_harmonic_responses():
     np.testing.assert_allclose(steady, M * np.cos(w * t - np.arctan(w / a)), atol=1e-15)
     np.testing.assert_allclose(first_order.sine_response(a, w, t, part="transient"),
                                w * np.exp(-a * t) / (a * a + w * w), atol=1e-15)
+
+
+def test_growing_response_past_the_float_range_is_refused():
+    with pytest.raises(ValueError, match=r"the ramp response is outside the float64 range "
+                                         r"\(about 1.8e308\) for rate=-2.0, t=1000.0"):
+        first_order.ramp_response(-2.0, [1.0, 1000.0])
+    with pytest.raises(ValueError, match=r"the impulse response is outside the float64 range"):
+        first_order.impulse_response(-1.0, 800.0)
+    # a decaying ramp whose t^2 alone would overflow is still t/a - 1/a^2
+    assert first_order.ramp_response(2.0, 1e300) == 0.5e300

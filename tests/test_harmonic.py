@@ -5,7 +5,10 @@ by hand to 7 or 8 significant digits and checked against an ODE solution, hence 
 tolerances below.
 """
 
+import warnings
+
 import control as ct
+import mpmath as mp
 import numpy as np
 import pytest
 from hypothesis import given
@@ -377,3 +380,24 @@ def test_huge_frequency_ratios_stay_finite_and_exact(r, zeta):
     assert harmonic.magnification_factor(r, zeta) == pytest.approx(float(mu), rel=1e-14)
     assert harmonic.transmissibility(r, zeta) == pytest.approx(float(tr), rel=1e-14)
     assert np.isfinite(harmonic.phase_angle(r, zeta))
+
+
+def test_transmissibility_and_phase_over_the_whole_float_range():
+    """Against 60-digit mpmath for r and zeta log-uniform over 1e-300..1e300 (and zeta = 0):
+    relative error below 1e-15, no overflow, no floating-point warning."""
+    mp.mp.dps = 60
+    rng = np.random.default_rng(20261215)
+    r = 10 ** rng.uniform(-300, 300, 400)
+    z = 10 ** rng.uniform(-300, 300, 400)
+    z[::3] = 0.0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = harmonic.transmissibility(r, z)
+        phase = harmonic.phase_angle(r, z)
+    for ri, zi, g, p in zip(r, z, got, phase, strict=True):
+        R, Z = mp.mpf(ri), mp.mpf(zi)
+        ref = mp.sqrt((1 + (2 * Z * R) ** 2) / ((1 - R**2) ** 2 + (2 * Z * R) ** 2))
+        if mp.mpf("1e-300") < ref < mp.mpf("1e300"):
+            assert abs(g - ref) <= 1e-15 * ref, (ri, zi)
+        ref_phase = -mp.atan2(2 * Z * R, 1 - R**2)
+        assert abs(p - ref_phase) <= 1e-15 * abs(ref_phase) + 1e-300, (ri, zi)

@@ -1,3 +1,4 @@
+
 """mechlti.sdof: the closed forms against mpmath, python-control and the book's values.
 
 Error scale. An entry is compared with its 50-digit value v on the scale |v| + E*u, where
@@ -5,6 +6,8 @@ E = exp(-(slowest modal rate) * wn * t) is the decay envelope of the response an
 unit scale (1, 1/wn, 1/wn**2, ...): relative accuracy where the entry is not near one of
 its own zeros, absolute accuracy on the envelope near a zero crossing.
 """
+
+import warnings
 
 import mpmath as mp
 import mpref
@@ -540,3 +543,14 @@ def test_bad_sampled_inputs():
         sdof.step_metrics(1.0, 0.1, settling_band=1.5)
     with pytest.raises(ValueError, match=r"f must return finite values; got nan at t = 0.5"):
         sdof.zero_state_response(1.0, 0.1, 1.0, lambda s: np.nan)
+
+
+@pytest.mark.parametrize("zeta", [0.5, 2.0, 1e3])
+def test_ramp_long_after_the_start_is_its_asymptote(zeta):
+    """Past e^-1000 of the slowest mode the ramp response is t/wn^2 - 2 zeta/wn^3 (Eq. 2.83a's
+    limit) in every digit, and a time whose square overflows still gives that number."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for t in (1e7, 5e154, 1e300):
+            assert sdof.ramp_response(1.0, zeta, t) == t - 2.0 * zeta
+            assert sdof.step_response(1.0, zeta, t) == 1.0
