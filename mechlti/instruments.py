@@ -817,6 +817,11 @@ def design_isolator(excitation_frequency, max_transmissibility, mass, *,
     isolation rule). :math:`\mu_F` decreases for :math:`r > \sqrt2`, so any
     :math:`\omega_n \le \omega/r^*` meets the bound.
 
+    See Also
+    --------
+    design_isolator_for : the same design against a shock pulse or a PSD specification,
+        where the limit is an acceleration rather than a transmissibility.
+
     Examples
     --------
     >>> d = design_isolator(2 * 3.141592653589793 * 30, 0.1, 50.0, damping_ratio=0.0)
