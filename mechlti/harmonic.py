@@ -393,18 +393,39 @@ def _harmonic(kind, natural_frequency, damping_ratio, frequency, t, part):
     w0 = _v.positive(frequency, "frequency")
     t0 = _v.real(t, "t")
     wn, z, w, t = _v.broadcast(natural_frequency=wn0, damping_ratio=z0, frequency=w0, t=t0)
-    r = w / wn
-    one_minus, two_zr, d = _denominator(r, z)
-    singular = d == 0.0  # undamped resonance: no steady state
-    with np.errstate(divide="ignore", invalid="ignore"):
-        mc = one_minus / (wn * wn * d)  # M cos(phi), Eq. 2.131
-        ms = -two_zr / (wn * wn * d)  # M sin(phi)
-    if kind == "cos":  # x_p = M cos(wt + phi): Eqs. 2.131, 2.132
-        steady = mc * np.cos(w * t) - ms * np.sin(w * t)
-        p0, v0 = mc, -w * ms
-    else:  # x_p = M sin(wt + phi): Eqs. 2.141, 2.142
-        steady = ms * np.cos(w * t) + mc * np.sin(w * t)
-        p0, v0 = ms, w * mc
+    # M cos(phi) = (wn^2 - w^2)/D and M sin(phi) = -2 zeta wn w/D (Eq. 2.131), D = (wn^2 -
+    # w^2)^2 + (2 zeta wn w)^2; both numerators scaled by 1/u^2, u = max(wn, w), and D through
+    # hypot, so that no intermediate overflows when wn and w are far apart
+    u = np.maximum(wn, w)
+    a_ = ((wn - w) / u) * ((wn + w) / u)
+    with np.errstate(over="ignore", under="ignore"):
+        b_ = z * (wn / u) * (w / u) * 2.0
+        h = np.hypot(a_, b_)
+    singular = h == 0.0  # undamped resonance: no steady state
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
+        mc = a_ / h / h / u / u
+        ms = -(b_ / h) / h / u / u
+    huge = ~singular & ~(np.isfinite(mc) & np.isfinite(ms))
+    if huge.any():
+        i = int(np.argmax(huge))
+        raise ValueError(
+            "the steady-state amplitude M is outside the float64 range (about 1.8e308) for "
+            f"natural_frequency={float(wn.flat[i])!r}, damping_ratio={float(z.flat[i])!r}, "
+            f"frequency={float(w.flat[i])!r}")
+    with np.errstate(over="ignore"):
+        wt = w * t
+    lost = ~np.isfinite(wt)
+    if lost.any():
+        i = int(np.argmax(lost))
+        raise ValueError(f"frequency * t overflows float64, so the input's phase is lost; got "
+                         f"frequency={float(w.flat[i])!r}, t={float(t.flat[i])!r}")
+    with np.errstate(over="ignore", invalid="ignore"):
+        if kind == "cos":  # x_p = M cos(wt + phi): Eqs. 2.131, 2.132
+            steady = mc * np.cos(wt) - ms * np.sin(wt)
+            p0, v0 = mc, -w * ms
+        else:  # x_p = M sin(wt + phi): Eqs. 2.141, 2.142
+            steady = ms * np.cos(wt) + mc * np.sin(wt)
+            p0, v0 = ms, w * mc
     on = t >= 0.0
     if part == "steady":
         return _v.finish(np.where(singular, np.nan, steady), wn0, z0, w0, t0)
@@ -426,6 +447,13 @@ def _harmonic(kind, natural_frequency, damping_ratio, frequency, t, part):
         else:  # (sin wt - r sin wn t) / (wn^2 - w^2)
             und = (-2.0 * np.cos(0.5 * (w + wn) * tt) * s + np.sin(wn * tt) / wn) / (wn + w)
         total = np.where(undamped & on, und, total)
+    bad = ~np.isfinite(total)
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise ValueError(
+            "the response is outside the float64 range (about 1.8e308) for "
+            f"natural_frequency={float(wn.flat[i])!r}, damping_ratio={float(z.flat[i])!r}, "
+            f"frequency={float(w.flat[i])!r}, t={float(t.flat[i])!r}")
     return _v.finish(total, wn0, z0, w0, t0)
 
 

@@ -401,3 +401,40 @@ def test_transmissibility_and_phase_over_the_whole_float_range():
             assert abs(g - ref) <= 1e-15 * ref, (ri, zi)
         ref_phase = -mp.atan2(2 * Z * R, 1 - R**2)
         assert abs(p - ref_phase) <= 1e-15 * abs(ref_phase) + 1e-300, (ri, zi)
+
+
+def _mp_cosine_response(wn, zeta, w, t):
+    """x_C = x_p - (free response from x_p(0), x_p'(0)) in 60 digits (Eqs. 2.131, 2.132)."""
+    mp.mp.dps = 60
+    wn, zeta, w, t = (mp.mpf(v) for v in (wn, zeta, w, t))
+    d = (wn**2 - w**2) ** 2 + (2 * zeta * wn * w) ** 2
+    mc, ms = (wn**2 - w**2) / d, -2 * zeta * wn * w / d
+    steady = mc * mp.cos(w * t) - ms * mp.sin(w * t)
+    p0, v0 = mc, -w * ms
+    wd = wn * mp.sqrt(1 - zeta**2)
+    free = mp.exp(-zeta * wn * t) * (p0 * mp.cos(wd * t) + (v0 + zeta * wn * p0) / wd
+                                     * mp.sin(wd * t))
+    return steady - free
+
+
+@pytest.mark.parametrize("wn, zeta, w, t", [
+    (1e-100, 0.5, 1e100, 1e-99),   # r = 1e200: r^2 overflowed
+    (1e100, 0.5, 1e-100, 3e-100),  # r = 1e-200
+    (1e150, 0.3, 2e150, 1e-150),   # the denominator D (~1e600) overflowed
+    (2.0, 0.5, 3.0, 1.7),
+])
+def test_cosine_response_far_apart_frequencies(wn, zeta, w, t):
+    got = harmonic.cosine_response(wn, zeta, w, t)
+    ref = _mp_cosine_response(wn, zeta, w, t)
+    scale = 1 / mp.mpf(max(wn, w)) ** 2  # the response's own scale, 1/max(wn, w)^2
+    assert abs(got - ref) <= 1e-13 * scale, (got, ref)
+
+
+def test_cosine_response_out_of_range_is_refused():
+    with pytest.raises(ValueError, match=r"the steady-state amplitude M is outside the float64 "
+                                         r"range \(about 1.8e308\) for natural_frequency=1e-300, "
+                                         r"damping_ratio=1.0, frequency=1e-300"):
+        harmonic.cosine_response(1e-300, 1.0, 1e-300, 0.0)
+    with pytest.raises(ValueError, match=r"frequency \* t overflows float64, so the input's "
+                                         r"phase is lost; got frequency=1e\+20, t=1e\+300"):
+        harmonic.sine_response(1.0, 0.1, 1e20, [0.0, 1e300])

@@ -6,11 +6,6 @@ one of the call's parameters, or warns with mechlti.MechltiWarning. The argument
 over extreme magnitudes (1e-300 to 1e300, both signs, zero), NaN and infinity, None,
 strings, and short lists of such numbers.
 
-Not yet swept: harmonic.cosine_response and harmonic.sine_response, whose frequency ratio
-omega/omega_n and amplitude 1/(omega_n^2 d) are formed in floating point and overflow for
-parameter pairs more than about 1e154 apart (omega_n = 1e-300 with omega = 1e8, or
-zeta = 1e154), although the response itself is representable; they need the forms in
-omega rather than r.
 """
 
 import inspect
@@ -50,7 +45,7 @@ SWEPT = [
     first_order.free_response, first_order.impulse_response, first_order.step_response,
     first_order.ramp_response, first_order.magnification_factor, first_order.phase_angle,
     harmonic.magnification_factor, harmonic.phase_angle, harmonic.transmissibility,
-    harmonic.transmissibility_phase,
+    harmonic.transmissibility_phase, harmonic.cosine_response, harmonic.sine_response,
     damping.decrement_from_damping_ratio, damping.damping_ratio_from_decrement,
     damping.energy_per_cycle, damping.damping_from_energy, damping.hysteretic_coefficient,
     damping.hysteretic_equivalent_damping, damping.coulomb_equivalent_damping, damping.regime,
