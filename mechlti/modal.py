@@ -234,7 +234,20 @@ def normal_modes(mass, stiffness, damping=None, *, normalization: Normalization 
     n = M.shape[0]
     K = _square(stiffness, "stiffness", n)
     C = np.zeros((n, n)) if damping is None else _square(damping, "damping", n)
-    lam, phi = linalg.eigh(K, M)
+    # eigh of K and M each divided by its largest entry, so that neither the problem nor
+    # the eigenvalues overflow on the way; omega^2 = (kK/kM) lambda' and phi = phi'/sqrt(kM)
+    kM = float(np.max(np.abs(M)))
+    kK = float(np.max(np.abs(K)))
+    if kM == 0.0:
+        raise ValueError("mass must be positive definite; got a zero matrix")
+    with np.errstate(over="ignore", under="ignore"):
+        ratio = kK / kM
+    if kK > 0.0 and not np.finfo(float).tiny <= ratio < np.inf:
+        raise ValueError(f"stiffness/mass ratio {kK!r}/{kM!r} puts the eigenvalues omega^2 "
+                         f"outside the float64 range (about 2.2e-308 to 1.8e308)")
+    lam, phi = linalg.eigh(K / kK if kK > 0.0 else K, M / kM)
+    lam = lam * ratio
+    phi = phi / np.sqrt(kM)
     scale = float(np.max(np.abs(lam))) if lam.size else 0.0
     rigid = np.abs(lam) <= _RIGID_ULPS * max(n, 1) * np.finfo(float).eps * scale
     lam = np.where(rigid, 0.0, lam)

@@ -3,7 +3,7 @@
 import control as ct
 import numpy as np
 import pytest
-from scipy import integrate
+from scipy import integrate, linalg
 
 from mechlti import MultiDofSystem, modal
 
@@ -497,3 +497,26 @@ def test_bad_input():
         MultiDofSystem([[1.0, 0.5], [0.0, 1.0]], np.zeros((2, 2)), np.eye(2))
     with pytest.raises(ValueError, match=r"stiffness must be a 2 x 2 matrix"):
         modal.normal_modes(np.eye(2), np.eye(3))
+
+
+@pytest.mark.parametrize("scale", [1e-150, 1e-60, 1.0, 1e60, 1e150])
+def test_normal_modes_scale_with_the_matrices(scale):
+    """omega^2 = eigenvalues of (K, M): dividing M by s^2 multiplies every omega by s, also
+    where M alone is far from 1 (eigh sees M and K each divided by its largest entry)."""
+    M = np.diag([2.0, 1.0, 3.0])
+    K = np.array([[3.0, -1.0, 0.0], [-1.0, 2.0, -1.0], [0.0, -1.0, 1.0]]) * 1e5
+    ref = np.sqrt(linalg.eigh(K, M, eigvals_only=True))
+    got = modal.normal_modes(M / scale**2, K)
+    np.testing.assert_allclose(got.natural_frequencies, ref * scale, rtol=1e-13)
+    np.testing.assert_allclose(got.modal_masses, 1.0, rtol=1e-13)
+    assert got.kinds == ("elastic",) * 3
+
+
+def test_normal_modes_outside_the_float_range_are_refused():
+    with pytest.raises(ValueError, match=r"stiffness/mass ratio 1e\+300/1e-300 puts the "
+                                         r"eigenvalues omega\^2 outside the float64 range"):
+        modal.normal_modes([[1e-300]], [[1e300]])
+    with pytest.raises(ValueError, match=r"stiffness/mass ratio 1e-200/1e\+200"):
+        modal.normal_modes([[1e200]], [[1e-200]])  # omega^2 = 1e-400 is not a rigid mode
+    with pytest.raises(ValueError, match=r"mass must be positive definite; got a zero matrix"):
+        modal.normal_modes([[0.0]], [[1.0]])
