@@ -108,13 +108,18 @@ def in_range(what: str, compute, **named: np.ndarray) -> np.ndarray:
     leaves the float64 range: the ``ValueError`` names ``what`` and the first offending inputs."""
     with np.errstate(all="ignore"):
         result = np.asarray(compute(*named.values()), dtype=float)
-    bad = ~np.isfinite(result)
+    refuse_out_of_range(~np.isfinite(result), what, **named)
+    return result
+
+
+def refuse_out_of_range(bad: np.ndarray, what: str, **named: np.ndarray) -> None:
+    """``ValueError`` naming ``what`` and the inputs at the first ``True`` of ``bad``."""
+    bad = np.asarray(bad)
     if bad.any():
         at = np.unravel_index(int(np.argmax(bad)), bad.shape)
         args = ", ".join(f"{k}={float(np.broadcast_to(v, bad.shape)[at])!r}"
                          for k, v in named.items())
         raise ValueError(f"{what} is outside the float64 range (about 1.8e308) for {args}")
-    return result
 
 
 def finish(result: np.ndarray, *inputs: np.ndarray):

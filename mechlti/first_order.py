@@ -45,10 +45,8 @@ def _unit(kind, rate, t):
             out[on] = to * special.exprel(-ao * to)  # Eq. 2.60c
         else:
             out[on] = to * (to * _phi2(-ao * to))  # Eq. 2.62 (corrected)
-    if not np.all(np.isfinite(out)):  # a growing (rate < 0) response past 1.8e308
-        i = int(np.argmax(~np.isfinite(out)))
-        raise ValueError(f"the {kind} response is outside the float64 range (about 1.8e308) "
-                         f"for rate={float(a.flat[i])!r}, t={float(t.flat[i])!r}")
+    # a growing (rate < 0) response past 1.8e308
+    _v.refuse_out_of_range(~np.isfinite(out), f"the {kind} response", rate=a, t=t)
     return _v.finish(out, a0, t0)
 
 

@@ -405,13 +405,9 @@ def _harmonic(kind, natural_frequency, damping_ratio, frequency, t, part):
     with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
         mc = a_ / h / h / u / u
         ms = -(b_ / h) / h / u / u
-    huge = ~singular & ~(np.isfinite(mc) & np.isfinite(ms))
-    if huge.any():
-        i = int(np.argmax(huge))
-        raise ValueError(
-            "the steady-state amplitude M is outside the float64 range (about 1.8e308) for "
-            f"natural_frequency={float(wn.flat[i])!r}, damping_ratio={float(z.flat[i])!r}, "
-            f"frequency={float(w.flat[i])!r}")
+    _v.refuse_out_of_range(~singular & ~(np.isfinite(mc) & np.isfinite(ms)),
+                           "the steady-state amplitude M", natural_frequency=wn,
+                           damping_ratio=z, frequency=w)
     with np.errstate(over="ignore"):
         wt = w * t
     lost = ~np.isfinite(wt)
@@ -447,13 +443,8 @@ def _harmonic(kind, natural_frequency, damping_ratio, frequency, t, part):
         else:  # (sin wt - r sin wn t) / (wn^2 - w^2)
             und = (-2.0 * np.cos(0.5 * (w + wn) * tt) * s + np.sin(wn * tt) / wn) / (wn + w)
         total = np.where(undamped & on, und, total)
-    bad = ~np.isfinite(total)
-    if bad.any():
-        i = int(np.argmax(bad))
-        raise ValueError(
-            "the response is outside the float64 range (about 1.8e308) for "
-            f"natural_frequency={float(wn.flat[i])!r}, damping_ratio={float(z.flat[i])!r}, "
-            f"frequency={float(w.flat[i])!r}, t={float(t.flat[i])!r}")
+    _v.refuse_out_of_range(~np.isfinite(total), "the response", natural_frequency=wn,
+                           damping_ratio=z, frequency=w, t=t)
     return _v.finish(total, wn0, z0, w0, t0)
 
 
