@@ -329,6 +329,32 @@ def _unblock(Y, L, q, R):
     return Y.reshape(L, q, Y.shape[1] // R, R).transpose(3, 1, 2, 0)
 
 
+def _block_toeplitz(markov, D):
+    """The (L q, L m) map from a block's inputs to its forced outputs: block (i, j) is the
+    Markov parameter ``markov[i - 1 - j]`` below the diagonal, D on it, zero above."""
+    L, q, m = markov.shape
+    lag = np.subtract.outer(np.arange(L), np.arange(L)) - 1  # i - 1 - j
+    T4 = np.zeros((L, L, q, m))
+    below = lag >= 0
+    T4[below] = markov[lag[below]]
+    T4[np.arange(L), np.arange(L)] = D
+    return T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
+
+
+def _blocked_outputs(free, states, T, U, L, q, R):
+    """y over every block, ``Re(free @ states_b) + T @ U_b``, in chunks whose temporaries
+    stay near 32 MB; (record, signal, block * L)."""
+    nb = states.shape[1] // R
+    out = np.empty((R, q, nb * L))
+    view = out.reshape(R, q, nb, L)
+    chunk = max(1, 2**22 // (L * q * R))  # blocks per chunk
+    for b0 in range(0, nb, chunk):
+        b1 = min(nb, b0 + chunk)
+        Y = (free @ states[:, b0 * R:b1 * R]).real + T @ U[:, b0 * R:b1 * R]
+        view[:, :, b0:b1, :] = _unblock(Y, L, q, R)
+    return out
+
+
 def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH, phi_block=None):
     """The dense recursion, lifted to blocks of L steps so that it runs as matrix products.
 
@@ -391,20 +417,8 @@ def _lifted(phi, gamma, C, D, u, x0, return_states, block=BLOCK_LENGTH, phi_bloc
         rows.append(rows[-1] @ phi)
     stack = np.vstack(rows)
     markov = np.stack([r @ gamma for r in rows])  # (L, q, m): C Phi^l Gamma
-    lag = np.subtract.outer(np.arange(L), np.arange(L)) - 1  # j - 1 - i
-    T4 = np.zeros((L, L, q, m))
-    below = lag >= 0
-    T4[below] = markov[lag[below]]
-    T4[np.arange(L), np.arange(L)] = D
-    T = T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
-    out = np.empty((R, q, nb * L))
-    view = out.reshape(R, q, nb, L)
-    chunk = max(1, 2**22 // (L * q * R))  # blocks per chunk: temporaries of ~32 MB
-    Xf = X.reshape(n, nb * R)
-    for b0 in range(0, nb, chunk):
-        b1 = min(nb, b0 + chunk)
-        Y = stack @ Xf[:, b0 * R:b1 * R] + T @ U[:, b0 * R:b1 * R]
-        view[:, :, b0:b1, :] = _unblock(Y, L, q, R)
+    T = _block_toeplitz(markov, D)
+    out = _blocked_outputs(stack, X.reshape(n, nb * R), T, U, L, q, R)
     return out[:, :, :N], None
 
 
@@ -530,21 +544,8 @@ def _modal_simulation(plan, B, C, D, T, u, x0, return_states, block=BLOCK_LENGTH
     # outputs in block b at sample i: Re(Cw mu^i W_b) + sum_{j<i} Re(h_(i-1-j)) u_j + D u_i
     S = (powers[:L, None, :] * Cw[None]).reshape(L * q, -1)  # (L q, poles)
     markov = np.einsum("qr,lr,rm->lqm", Cw, powers[:L], G).real  # Re(Cw mu^l G)
-    lag = np.subtract.outer(np.arange(L), np.arange(L)) - 1
-    T4 = np.zeros((L, L, q, m))
-    below = lag >= 0
-    T4[below] = markov[lag[below]]
-    T4[np.arange(L), np.arange(L)] = D
-    Tm = T4.transpose(0, 2, 1, 3).reshape(L * q, L * m)
-    out = np.empty((R, q, nb * L))
-    view = out.reshape(R, q, nb, L)
-    chunk = max(1, 2**22 // (L * q * R))
-    Wf = W.reshape(lam.size, nb * R)
-    for b0 in range(0, nb, chunk):
-        b1 = min(nb, b0 + chunk)
-        Y = (S @ Wf[:, b0 * R:b1 * R]).real + Tm @ U[:, b0 * R:b1 * R]
-        view[:, :, b0:b1, :] = _unblock(Y, L, q, R)
-    y = out[:, :, :N]
+    Tm = _block_toeplitz(markov, D)
+    y = _blocked_outputs(S, W.reshape(lam.size, nb * R), Tm, U, L, q, R)[:, :, :N]
     if not return_states:
         return y, None
     from scipy import signal
