@@ -47,25 +47,18 @@ def _ratio_args(frequency_ratio, damping_ratio):
     return r0, z0, r, z
 
 
-# above this frequency ratio r^2 and (2 zeta r)^2 are evaluated in 1/r, which cannot overflow
+# up to this frequency ratio and damping ratio the magnification factor takes its fast
+# direct form, whose squares cannot overflow there; beyond, the scaled terms
 _LARGE_RATIO = 1e50
 
 
-def _large(r, z):
-    """For r > 1: s = 1/r, (s^2 - 1)^2 + (2 zeta s)^2 (the denominator times s^4), s^2 - 1 and
-    2 zeta s."""
-    with np.errstate(divide="ignore", under="ignore"):
-        s = 1.0 / r
-    sm1 = (s - 1.0) * (s + 1.0)
-    tzs = 2.0 * z * s
-    return s, sm1, tzs, sm1 * sm1 + tzs * tzs
-
-
-def _denominator(r, z):
-    """(1 - r^2)^2 + (2 zeta r)^2, with 1 - r^2 as (1 - r)(1 + r)."""
-    one_minus = (1.0 - r) * (1.0 + r)
-    two_zr = 2.0 * z * r
-    return one_minus, two_zr, one_minus * one_minus + two_zr * two_zr
+def _scaled_terms(r, z):
+    """1/c, (1 - r^2)/c and 2 zeta r/c for c = max(1, r) max(1, r, zeta): each formed from
+    factors of magnitude at most 2, so none overflows for any finite r and zeta."""
+    a = np.maximum(r, 1.0)
+    b = np.maximum(a, z)
+    with np.errstate(under="ignore"):
+        return 1.0 / a / b, ((1.0 - r) / a) * ((1.0 + r) / b), 2.0 * (z / b) * (r / a)
 
 
 def magnification_factor(frequency_ratio, damping_ratio):
@@ -103,13 +96,11 @@ def magnification_factor(frequency_ratio, damping_ratio):
     _v.broadcast(frequency_ratio=r0, damping_ratio=z0)  # shape check only
     # (1 - r^2)^2 + zeta^2 (4 r^2): the r-only factors first, then one pass over the
     # broadcast result, in place (a sweep over many zeta and r costs four array passes)
-    if np.any(r0 > _LARGE_RATIO):  # in s = 1/r: mu = s^2 / sqrt((s^2 - 1)^2 + (2 zeta s)^2)
+    if np.any(r0 > _LARGE_RATIO) or np.any(z0 > _LARGE_RATIO):
         r, z = _v.broadcast(frequency_ratio=r0, damping_ratio=z0)
-        s_, _, _, dl = _large(np.maximum(r, 1.0), z)
-        with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
-            _, _, d = _denominator(r, z)
-            out = np.where(r > _LARGE_RATIO, s_ * s_ / np.sqrt(dl), 1.0 / np.sqrt(d))
-        return _v.finish(out, r0, z0)
+        inv_c, y, x = _scaled_terms(r, z)  # mu = (1/c) / hypot((1 - r^2)/c, 2 zeta r/c)
+        with np.errstate(divide="ignore", under="ignore"):
+            return _v.finish(inv_c / np.hypot(y, x), r0, z0)
     one_minus = (1.0 - r0) * (1.0 + r0)
     z2, r4, om2 = z0 * z0, 4.0 * r0 * r0, one_minus * one_minus
     shape = np.broadcast_shapes(z2.shape, r4.shape)
@@ -168,12 +159,10 @@ def phase_angle(frequency_ratio, damping_ratio):
     -172.40536
     """
     r0, z0, r, z = _ratio_args(frequency_ratio, damping_ratio)
-    # Eq. 2.160, quadrant-safe: atan2(2 zeta r, 1 - r^2), both arguments divided by
-    # max(1, r) max(1, r, zeta) > 0 (the same angle), so neither can overflow
-    a = np.maximum(r, 1.0)
-    b = np.maximum(a, z)
-    with np.errstate(under="ignore"):
-        out = -np.arctan2(2.0 * (z / b) * (r / a), ((1.0 - r) / a) * ((1.0 + r) / b))
+    # Eq. 2.160, quadrant-safe: atan2(2 zeta r, 1 - r^2) with both arguments divided by the
+    # same c > 0 (the same angle)
+    _, y, x = _scaled_terms(r, z)
+    out = -np.arctan2(x, y)
     out = np.where((r == 1.0) & (z == 0.0), -np.pi / 2, out)
     return _v.finish(out, r0, z0)
 
@@ -212,26 +201,11 @@ def transmissibility(frequency_ratio, damping_ratio):
     1.0
     """
     r0, z0, r, z = _ratio_args(frequency_ratio, damping_ratio)
-    # Eq. 2.168 as hypot(1, x) / hypot(1 - r^2, x), x = 2 zeta r; for x >= 1 both divided by
-    # x, with (1 - r^2)/x formed as ((1 - r)/(2 zeta)) ((1 + r)/r), so huge zeta cannot overflow
-    rm = np.minimum(r, _LARGE_RATIO)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
-        x = 2.0 * z * rm
-        out = np.hypot(1.0, x) / np.hypot((1.0 - rm) * (1.0 + rm), x)
-        big = x >= 1.0
-        if big.any():
-            yx = ((1.0 - rm) / (2.0 * z)) * ((1.0 + rm) / rm)
-            out = np.where(big, np.hypot(1.0 / x, 1.0) / np.hypot(yx, 1.0), out)
-    if np.any(r > _LARGE_RATIO):
-        # in s = 1/r: s hypot(s, 2 zeta) / hypot(s^2 - 1, 2 zeta s), divided by 2 zeta when
-        # zeta > 0; s^2 / (1 - s^2) when zeta = 0
-        with np.errstate(divide="ignore", under="ignore", invalid="ignore"):
-            s_ = 1.0 / np.maximum(r, 1.0)
-            sm1 = (s_ - 1.0) * (s_ + 1.0)
-            zp = np.where(z > 0.0, z, 1.0)
-            damped = s_ * np.hypot(s_ / zp / 2.0, 1.0) / np.hypot(sm1 / zp / 2.0, s_)
-            large = np.where(z > 0.0, damped, s_ * s_ / -sm1)
-        out = np.where(r > _LARGE_RATIO, large, out)
+    # Eq. 2.168 as hypot(1, 2 zeta r) / hypot(1 - r^2, 2 zeta r), all three terms divided by
+    # the same c > 0, so that no intermediate overflows
+    inv_c, y, x = _scaled_terms(r, z)
+    with np.errstate(divide="ignore", under="ignore"):
+        out = np.hypot(inv_c, x) / np.hypot(y, x)
     return _v.finish(out, r0, z0)
 
 

@@ -382,9 +382,10 @@ def test_huge_frequency_ratios_stay_finite_and_exact(r, zeta):
     assert np.isfinite(harmonic.phase_angle(r, zeta))
 
 
-def test_transmissibility_and_phase_over_the_whole_float_range():
-    """Against 60-digit mpmath for r and zeta log-uniform over 1e-300..1e300 (and zeta = 0):
-    relative error below 1e-15, no overflow, no floating-point warning."""
+def test_factors_and_phase_over_the_whole_float_range():
+    """Magnification, transmissibility and phase against 60-digit mpmath for r and zeta
+    log-uniform over 1e-300..1e300 (and zeta = 0): relative error below 1e-15, no overflow,
+    no floating-point warning."""
     mp.mp.dps = 60
     rng = np.random.default_rng(20261215)
     r = 10 ** rng.uniform(-300, 300, 400)
@@ -394,11 +395,16 @@ def test_transmissibility_and_phase_over_the_whole_float_range():
         warnings.simplefilter("error")
         got = harmonic.transmissibility(r, z)
         phase = harmonic.phase_angle(r, z)
-    for ri, zi, g, p in zip(r, z, got, phase, strict=True):
+        mag = harmonic.magnification_factor(r, z)
+    for ri, zi, g, p, mu in zip(r, z, got, phase, mag, strict=True):
         R, Z = mp.mpf(ri), mp.mpf(zi)
-        ref = mp.sqrt((1 + (2 * Z * R) ** 2) / ((1 - R**2) ** 2 + (2 * Z * R) ** 2))
+        den = (1 - R**2) ** 2 + (2 * Z * R) ** 2
+        ref = mp.sqrt((1 + (2 * Z * R) ** 2) / den)
         if mp.mpf("1e-300") < ref < mp.mpf("1e300"):
             assert abs(g - ref) <= 1e-15 * ref, (ri, zi)
+        ref_mu = 1 / mp.sqrt(den)
+        if mp.mpf("1e-300") < ref_mu < mp.mpf("1e300"):
+            assert abs(mu - ref_mu) <= 1e-15 * ref_mu, (ri, zi)
         ref_phase = -mp.atan2(2 * Z * R, 1 - R**2)
         assert abs(p - ref_phase) <= 1e-15 * abs(ref_phase) + 1e-300, (ri, zi)
 
