@@ -190,7 +190,7 @@ class _Kernel:
             rho, fast, slow, _, _, tm = self._modal_parts()
             with np.errstate(over="ignore"):  # fast tm = inf: phi_2 takes its limit 0
                 a, b = _phi2(-slow * tm), _phi2(-fast * tm)
-            out[self.modal] = (tm * (tm * a) - tm * (tm * b)) / rho / 2.0
+            out[self.modal] = (tm / (2.0 * rho)) * (tm * (a - b))  # t/(2 rho) <= t: no overflow
         self._apply_series(out, 1)
         return out
 
@@ -239,9 +239,10 @@ def _causal(kind: str, natural_frequency, damping_ratio, t):
                 with np.errstate(over="ignore"):  # t^2 (t^3) times it, as t (t (t s))
                     ser = ts * _series(z[small], tau[small], order, normalized=True)
                     res[small] = ts * (ts * ser) if order else ts * ser
-            # the slowest decay rate over wn; past e^-1000 the transient is below every float
-            with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-                rate = np.where(z < 1.0, z, 1.0 / (z + np.sqrt(np.maximum(z * z - 1.0, 0.0))))
+            # the slowest decay rate over wn (zeta, or 1/(zeta + rho) = zeta - rho); past
+            # e^-1000 the transient is below every float
+            with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+                rate = np.where(z < 1.0, z, 1.0 / k.fast)
                 late = ~np.isfinite(tau) | (rate * tau > 1000.0)
             if late.any():
                 wl = w[late]

@@ -554,3 +554,18 @@ def test_ramp_long_after_the_start_is_its_asymptote(zeta):
         for t in (1e7, 5e154, 1e300):
             assert sdof.ramp_response(1.0, zeta, t) == t - 2.0 * zeta
             assert sdof.step_response(1.0, zeta, t) == 1.0
+
+
+@pytest.mark.parametrize("zeta, tau", [(1e10, 3e10), (1e150, 2e150), (1e300, 1e300)])
+def test_ramp_of_a_heavily_overdamped_system(zeta, tau):
+    """Eq. 2.83a's modal form at huge zeta and t, where t^2 alone overflows: against the
+    residues of 1/(s^2 (s - l1)(s - l2)) in 50 digits, l1 l2 = 1."""
+    mp.mp.dps = 50
+    z, t = mp.mpf(zeta), mp.mpf(tau)
+    rho = mp.sqrt(z * z - 1)
+    l1, l2 = -1 / (z + rho), -z - rho
+    ref = t + (l1 + l2) + mp.exp(l1 * t) / (l1**2 * (l1 - l2)) + mp.exp(l2 * t) / (l2**2 * (l2 - l1))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        got = sdof.ramp_response(1.0, zeta, tau)
+    assert abs(got - ref) <= 1e-13 * abs(ref)
