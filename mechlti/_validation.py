@@ -122,6 +122,19 @@ def refuse_out_of_range(bad: np.ndarray, what: str, **named: np.ndarray) -> None
         raise ValueError(f"{what} is outside the float64 range (about 1.8e308) for {args}")
 
 
+def uniform_step(t: np.ndarray, reason: str, rtol: float) -> float:
+    """The step of the increasing 1-D times ``t``, refusing steps that differ from their
+    median by more than ``rtol`` of it; the ``ValueError`` gives ``reason`` and the range."""
+    h = np.diff(t)
+    med = float(np.median(h))
+    dev = np.abs(h - med)
+    if np.any(h <= 0) or float(np.max(dev)) > rtol * med:
+        i = int(np.argmax(dev))
+        raise ValueError(f"t must be uniformly sampled ({reason}); got steps from "
+                         f"{float(h.min())!r} to {float(h.max())!r} s (worst at index {i})")
+    return med
+
+
 def finish(result: np.ndarray, *inputs: np.ndarray):
     """Return a Python float when every input was a scalar, else the array."""
     if all(np.ndim(x) == 0 for x in inputs) and np.ndim(result) == 0:

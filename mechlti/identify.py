@@ -347,7 +347,8 @@ def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
     if cycles is not None and (isinstance(cycles, bool) or not isinstance(cycles, (int, np.integer))
                                or cycles < 1):
         raise ValueError(f"cycles must be a whole number >= 1; got {cycles!r}")
-    _check_uniform(t)
+    _v.uniform_step(t, "the decrement's period estimate and windows count samples; "
+                    "fit_free_decay takes any time stamps", 1e-3)
     # times from the record's start and the record less its median: epoch time stamps and
     # large static offsets keep their digits
     t0, level = float(t[0]), float(np.median(x))
@@ -387,18 +388,6 @@ class _Extremes(NamedTuple):
     std: np.ndarray
     first_sign: float
     period: float
-
-
-def _check_uniform(t):
-    h = np.diff(t)
-    med = float(np.median(h))
-    worst = float(np.max(np.abs(h - med)))
-    if worst > 1e-3 * med:
-        i = int(np.argmax(np.abs(h - med)))
-        raise ValueError(f"t must be uniformly sampled for the decrement (its period estimate "
-                         f"and windows count samples): steps range from {float(h.min())!r} to "
-                         f"{float(h.max())!r} s (worst at index {i}); fit_free_decay takes "
-                         "any time stamps")
 
 
 def _decay_period(t, x):

@@ -389,14 +389,8 @@ def _uniform_record(t, x):
     if t.ndim != 1 or t.size < 2 or x.shape != t.shape:
         raise ValueError(f"t and acceleration must be 1-D, of one length >= 2; got shapes "
                          f"{t.shape} and {x.shape}")
-    h = np.diff(t)
-    dt = (t[-1] - t[0]) / (t.size - 1)
-    if np.any(h <= 0) or np.max(np.abs(h - dt)) > 1e-6 * dt:
-        i = int(np.argmax(np.abs(h - dt)))
-        raise ValueError(f"t must be uniformly sampled (the recursion holds one step length); "
-                         f"got steps {float(h.min())!r} to {float(h.max())!r} s (worst at "
-                         f"index {i})")
-    return t, x, float(dt)
+    _v.uniform_step(t, "the recursion holds one step length", 1e-6)
+    return t, x, float((t[-1] - t[0]) / (t.size - 1))
 
 
 def _free_peak(wn, zeta, x0, v0, C):

@@ -299,3 +299,16 @@ def test_fit_frf_warns_on_two_modes_and_on_noise():
         identify.fit_frf(w, rng.standard_normal(400) + 1j * rng.standard_normal(400))
     one = 1 / (81 - w**2 + 2j * 0.02 * 9 * w)
     assert identify.fit_frf(w, one).quality == "ok"  # no warning: the suite makes them errors
+
+
+def test_fit_decrement_refuses_non_uniform_sampling():
+    t = np.linspace(0.0, 10.0, 2001)
+    x = sdof.free_response(2 * np.pi, 0.05, t, 1.0, 0.0)
+    t[1000] += 0.002  # 40 % of a step
+    with pytest.raises(ValueError, match=r"t must be uniformly sampled \(the decrement's period "
+                                         r"estimate and windows count samples; fit_free_decay "
+                                         r"takes any time stamps\); got steps from 0\.0030.* to "
+                                         r"0\.00699.* s \(worst at index 999\)"):
+        identify.fit_decrement(t, x)
+    t[1000] -= 0.002 * (1 - 1e-4)  # 2e-5 of a step: uniform within the tolerance
+    assert identify.fit_decrement(t, x).damping_ratio == pytest.approx(0.05, rel=1e-3)

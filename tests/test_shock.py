@@ -180,7 +180,9 @@ def test_srs_bad_input():
         shock.shock_response_spectrum(t, a, [10.0], 1.0)
     bad = t.copy()
     bad[50] += 1e-4
-    with pytest.raises(ValueError, match=r"t must be uniformly sampled"):
+    with pytest.raises(ValueError, match=r"t must be uniformly sampled \(the recursion holds one "
+                                         r"step length\); got steps from .* s \(worst at index "
+                                         r"(49|50)\)"):
         shock.shock_response_spectrum(bad, a, [10.0])
     with pytest.raises(ValueError, match=r"frequencies must be finite and > 0"):
         shock.shock_response_spectrum(t, a, [-1.0])
