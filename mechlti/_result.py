@@ -19,6 +19,8 @@ one way to export. The command line prints ``str(result)`` and, with ``--json``,
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import math
 import numbers
 from dataclasses import dataclass, fields
@@ -27,6 +29,27 @@ from typing import Any, ClassVar
 import numpy as np
 
 __all__: list[str] = []  # private module
+
+# When set, every value in rad/s is also given in Hz: ``str`` appends "(f Hz)", and
+# ``to_dict`` adds a ``<field>_hz`` entry next to each rad/s field. The command line sets
+# it under ``--hz``, so that a user who typed Hz reads Hz.
+_ALSO_HZ = contextvars.ContextVar("mechlti_also_hz", default=False)
+
+
+@contextlib.contextmanager
+def also_in_hz(enabled: bool = True):
+    """Within the block, results also report their angular frequencies in Hz."""
+    token = _ALSO_HZ.set(bool(enabled))
+    try:
+        yield
+    finally:
+        _ALSO_HZ.reset(token)
+
+
+def _in_hz(value):
+    """A rad/s value (scalar or array) in Hz."""
+    return value / (2 * math.pi) if not isinstance(value, (list, tuple)) else [
+        _in_hz(v) for v in value]
 
 
 def format_value(value: Any, unit: str = "") -> str:
@@ -42,6 +65,8 @@ def format_value(value: Any, unit: str = "") -> str:
         if math.isnan(v):
             return "n/a"
         text = "inf" if v == math.inf else "-inf" if v == -math.inf else f"{v:.6g}"
+        if unit == "rad/s" and _ALSO_HZ.get():
+            return f"{text} rad/s ({v / (2 * math.pi):.6g} Hz)"
     elif isinstance(value, numbers.Complex):
         z = complex(value)
         text = f"{z.real:.6g}{z.imag:+.6g}j"
@@ -121,7 +146,13 @@ class Result:
 
     def to_dict(self) -> dict:
         """The fields as plain Python data (arrays as lists, complex as real and imag)."""
-        return {f.name: plain(getattr(self, f.name)) for f in fields(self)}
+        out = {}
+        for f in fields(self):
+            value = getattr(self, f.name)
+            out[f.name] = plain(value)
+            if _ALSO_HZ.get() and self._units.get(f.name) == "rad/s" and value is not None:
+                out[f.name + "_hz"] = plain(_in_hz(value))
+        return out
 
     def _label(self, name: str) -> str:
         return self._labels.get(name, name.replace("_", " "))
@@ -159,6 +190,11 @@ class Result:
             unit = self._units.get(name, "")
             heads.append(self._label(name) + (f" [{unit}]" if unit else ""))
         cols = [[format_value(v) for v in getattr(self, name)] for name in self._columns]
+        if _ALSO_HZ.get():
+            for name in self._columns:
+                if self._units.get(name) == "rad/s":
+                    heads.append(self._label(name) + " [Hz]")
+                    cols.append([format_value(v) for v in _in_hz(getattr(self, name))])
         body = [[str(i + 1) for i in range(len(cols[0]))]] + cols
         heads = ["#"] + heads
         widths = [max(len(h), *(len(x) for x in c)) if c else len(h)

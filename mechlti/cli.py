@@ -67,7 +67,8 @@ def _build_parser() -> argparse.ArgumentParser:
 
     def common(p, *, instrument=True):
         p.add_argument("--hz", action="store_true",
-                       help="frequencies are given in Hz (default: rad/s)")
+                       help="frequencies are given in Hz, and results also report them in Hz "
+                       "(default: rad/s)")
         if instrument:
             p.add_argument("--amplitude-error", type=float, required=True, metavar="E",
                            help="largest fractional amplitude error, in (0, 1)")
@@ -132,7 +133,8 @@ def _build_parser() -> argparse.ArgumentParser:
     fr.add_argument("--record", type=int, metavar="N", help="UFF record index")
     fr.add_argument("--kind", default="receptance",
                     choices=["receptance", "mobility", "accelerance"])
-    fr.add_argument("--hz", action="store_true", help="frequencies in Hz (default: rad/s)")
+    fr.add_argument("--hz", action="store_true",
+                    help="frequencies in Hz, and results also in Hz (default: rad/s)")
     fr.add_argument("--band", type=float, nargs=2, metavar=("LOW", "HIGH"),
                     help="fit only inside this band (units of the file)")
     for p in (dec, fr):
@@ -368,10 +370,13 @@ def main(argv=None) -> int:
 
             run_tour(args.output_dir)
             return 0
-        if args.command == "design":
-            return _design(args)
-        if args.command == "identify":
-            return _identify(args)
+        from ._result import also_in_hz
+
+        with also_in_hz(getattr(args, "hz", False)):  # frequencies typed in Hz are read in Hz
+            if args.command == "design":
+                return _design(args)
+            if args.command == "identify":
+                return _identify(args)
         if args.command == "modes":
             return _modes(args)
         return _sdof(args)

@@ -129,7 +129,9 @@ def test_design_accelerometer_text_and_plot(tmp_path):
                                                 r.stdout.splitlines())}
     assert values["damping ratio"] == "0.633618"
     assert values["worst amplitude error"] == "0.02"
-    assert values["usable band"].startswith("0 rad/s to 6283.19 rad/s")
+    # frequencies typed in Hz come back in Hz as well as in rad/s
+    assert values["usable band"].startswith("0 rad/s (0 Hz) to 6283.19 rad/s (1000 Hz)")
+    assert values["natural frequency"].endswith(" Hz)")
     assert target.read_bytes()[:4] == b"\x89PNG"
 
 
@@ -141,6 +143,8 @@ def test_design_json_kinds():
     data = json.loads(r.stdout)
     assert r.returncode == 0 and data["transmissibility"] == pytest.approx(0.1)
     assert data["excitation_frequency"] == pytest.approx(60 * math.pi)
+    assert data["excitation_frequency_hz"] == pytest.approx(30.0, rel=1e-15)
+    assert data["natural_frequency_hz"] == pytest.approx(data["natural_frequency"] / (2 * math.pi))
     r = run("design", "seismograph", "--min-frequency", "2", "--amplitude-error", "0.05",
             "--json")
     data = json.loads(r.stdout)

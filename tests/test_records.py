@@ -135,6 +135,14 @@ def test_cli_identify_frf_uff(tmp_path):
     # UFF ASCII keeps about 8 significant digits, hence rel=1e-6
     assert data["fit"]["natural_frequency"] == pytest.approx(4 * np.pi, rel=1e-6)
     assert data["half_power"]["damping_ratio"] == pytest.approx(0.04, rel=1e-3)
+    # --hz: the frequencies are read in Hz, and every rad/s output is given in Hz as well
+    assert data["fit"]["natural_frequency_hz"] == pytest.approx(2.0, rel=1e-6)
+    r = run("identify", "frf", str(p), "--kind", "mobility", "--hz")
+    rows = dict(line.split("  ", 1) for line in r.stdout.splitlines() if "  " in line)
+    nat = rows["natural frequency"].strip()
+    assert nat.endswith("rad/s (2 Hz)"), nat
+    r = run("identify", "frf", str(p), "--kind", "mobility")  # Hz only when asked for
+    assert "Hz" not in r.stdout
 
 
 def test_cli_identify_errors_leave_nothing(tmp_path):
