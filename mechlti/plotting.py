@@ -131,10 +131,9 @@ def plot_time_responses(system: SecondOrderSystem, t=None, *, x0: float = 1.0, v
         ax.set_title(title)
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
-    axes[0].figure.suptitle(
-        f"m={system.mass:g} kg, c={system.damping:g} N s/m, k={system.stiffness:g} N/m "
-        f"({system.regime}, zeta={system.damping_ratio:.4g})"
-    )
+    axes[0].figure.suptitle(  # two short lines, so that the title fits the figure's width
+        f"m = {system.mass:.4g} kg, c = {system.damping:.4g} N s/m, k = {system.stiffness:.4g} N/m"
+        f"\n{system.regime}, ζ = {system.damping_ratio:.4g}", fontsize="medium")
     axes[-1].set_xlabel("t [s]")
     return lines
 
@@ -161,6 +160,8 @@ def plot_unit_family(kind: str, natural_frequency: float, damping_ratios, t, *, 
     """
     funcs = {"impulse": sdof.impulse_response, "step": sdof.step_response,
              "ramp": sdof.ramp_response, "doublet": sdof.doublet_response}
+    # displacement per unit input of force per unit mass, with its unit
+    units = {"impulse": "s", "step": "s²", "ramp": "s³", "doublet": "-"}
     if kind not in funcs:
         raise ValueError(f"kind must be one of {tuple(funcs)}; got {kind!r}")
     t = np.asarray(t, dtype=float)
@@ -169,9 +170,10 @@ def plot_unit_family(kind: str, natural_frequency: float, damping_ratios, t, *, 
     lines = [ax.plot(t, funcs[kind](natural_frequency, z, t), label=f"ζ = {z:g}")[0]
              for z in damping_ratios]
     ax.set_xlabel("t [s]")
-    ax.set_ylabel(f"unit {kind} response")
+    ax.set_ylabel(f"x per unit {kind} of F/m [{units[kind]}]")
     ax.set_title(f"{kind} response, ωn = {natural_frequency:g} rad/s")
-    ax.legend(fontsize="small")
+    # beside the axes, never over the curves
+    ax.legend(fontsize="small", loc="center left", bbox_to_anchor=(1.02, 0.5))
     ax.grid(True, alpha=0.3)
     return lines
 

@@ -87,3 +87,27 @@ def test_mode_shapes_and_frf_matrix_draw_the_numbers():
         plotting.plot_frf_matrix(w, H, [(5, 0)])
     with pytest.raises(ValueError, match=r"frf must have shape"):
         plotting.plot_frf_matrix(w, H[:, 0])
+
+
+def _rendered(fig):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()  # constrained layout places everything at draw time
+    return canvas.get_renderer()
+
+
+def test_titles_fit_and_legends_leave_the_curves_alone():
+    # the landing-gear study of Ex. 2.3.2 has a long parameter line: it must not be cut off
+    lines = plotting.plot_time_responses(SecondOrderSystem(101937.0, 610751.0, 4.93913e6))
+    fig = lines["free"].figure
+    box = fig._suptitle.get_window_extent(_rendered(fig))
+    assert 0 <= box.x0 and box.x1 <= fig.bbox.width and box.y1 <= fig.bbox.height
+    for kind, unit in (("impulse", "[s]"), ("step", "[s²]"), ("ramp", "[s³]"), ("doublet", "[-]")):
+        (line, *_) = plotting.plot_unit_family(kind, 2 * np.pi, (0.01, 0.1, 0.8),
+                                               np.linspace(0, 3, 301))
+        ax, fig = line.axes, line.figure
+        assert ax.get_ylabel().endswith(unit)
+        r = _rendered(fig)
+        legend, data = ax.get_legend().get_window_extent(r), ax.get_window_extent(r)
+        assert legend.x0 >= data.x1 and legend.x1 <= fig.bbox.width  # beside, and inside the figure
