@@ -495,6 +495,38 @@ def _decrement_between_peaks(ext: _Extremes, cycles: int):
     return delta, math.nan, f"peaks {cycles} cycles apart (Eq. 2.29)"
 
 
+# Records longer than twice this many samples get their starting values from two
+# sub-records of this length (see fit_free_decay's Notes), so that the cost grows linearly.
+START_SAMPLES = 20_000
+
+
+def _long_record_starts(t, x) -> list:
+    """Starting (ωn, ζ) for a long record, each from a fit to a short sub-record.
+
+    Two sub-records of START_SAMPLES samples: the head of the record (the strongest part of
+    a decay, at the full sampling rate) and the means of START_SAMPLES consecutive blocks
+    (the whole span, for a slow mode sampled fast). Their fits' warnings stay inside: only
+    the fit to the whole record speaks.
+    """
+    import warnings
+
+    from ._warnings import MechltiWarning
+
+    n, q = START_SAMPLES, x.size // START_SAMPLES
+    m = q * n
+    subs = [(t[:n], x[:n]),
+            (t[:m].reshape(n, q).mean(axis=1), x[:m].reshape(n, q).mean(axis=1))]
+    starts = []
+    for ts, xs in subs:
+        if np.ptp(xs) == 0:
+            continue
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", MechltiWarning)
+            fit = fit_free_decay(ts, xs)
+        starts.append((fit.natural_frequency, fit.damping_ratio))
+    return starts
+
+
 def fit_free_decay(t, x) -> FreeDecayFit:
     r"""Nonlinear least-squares fit of the closed-form free response to a record.
 
@@ -520,6 +552,12 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     Prony's method (and :func:`fit_decrement` when it applies). Uncertainties come
     from the Jacobian at the optimum. Works across ζ = 1 since the closed forms are smooth
     there.
+
+    The cost grows linearly with the record's length: a record longer than
+    2 × :data:`START_SAMPLES` samples takes its starting values from fits to two
+    sub-records of :data:`START_SAMPLES` samples (its head, and its block means), and the
+    search over the whole record is limited to 100 evaluations from each (500 for a short
+    record); a fit that reaches the limit says so in its ``quality``.
 
     Examples
     --------
@@ -592,12 +630,20 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     # groups of starts, each tried only when the ones before fit badly or the record is
     # heavily damped: a single hump under noise has local minima far from the truth (at
     # 20 dB and zeta = 0.9 about one record in five lands on one from the informed starts)
-    for group in (prony_start, decrement_start, grid):
+    limit = 500
+    if x.size > 2 * START_SAMPLES:
+        long_starts = _long_record_starts(t, x + level)
+        groups = (lambda: long_starts,) if long_starts else (grid,)
+        limit = 100  # from a sub-record's optimum the search is short; a long record's
+        # evaluations are costly
+    else:
+        groups = (prony_start, decrement_start, grid)
+    for group in groups:
         for wn0, z0 in group():
             if not (np.isfinite(wn0) and wn0 > 0 and np.isfinite(z0)):
                 continue
             sol = optimize.least_squares(residual, [math.log(wn0), max(z0, 1e-4)], method="lm",
-                                         xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=500)
+                                         xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=limit)
             if best is None or sol.cost < best.cost:
                 best = sol
         if best is not None and 2 * best.cost < 0.1 * ss_tot and abs(best.x[1]) < 0.5:
@@ -635,7 +681,8 @@ def fit_free_decay(t, x) -> FreeDecayFit:
         doubts.append(f"the record does not determine the natural frequency (standard "
                       f"deviation {wn_std:.3g} against {wn:.3g} rad/s)")
     if best.status == 0:
-        doubts.append("the search stopped at its limit of 500 evaluations, not at an optimum")
+        doubts.append(f"the search stopped at its limit of {limit} evaluations, not at an "
+                      "optimum")
     quality = _flag("fit_free_decay", doubts)
     return FreeDecayFit(natural_frequency=wn, natural_frequency_std=wn_std, damping_ratio=zeta,
                         damping_ratio_std=z_std, x0=float(coef[0]), v0=float(coef[1]),

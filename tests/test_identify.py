@@ -312,3 +312,54 @@ def test_fit_decrement_refuses_non_uniform_sampling():
         identify.fit_decrement(t, x)
     t[1000] -= 0.002 * (1 - 1e-4)  # 2e-5 of a step: uniform within the tolerance
     assert identify.fit_decrement(t, x).damping_ratio == pytest.approx(0.05, rel=1e-3)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_long_records_start_from_sub_records(monkeypatch, seed):
+    # A long, lightly damped, noisy decay whose end is mostly noise. Its starting values come
+    # from fits to two short sub-records, so the search over the whole record is short:
+    # the cost of a long record is a few dozen evaluations of its length, linear in it.
+    from mechlti import sdof as sdof_module
+
+    monkeypatch.setattr(identify, "START_SAMPLES", 2_000)
+    rng = np.random.default_rng(seed)
+    n, wn, zeta = 60_000, 10.0, 0.005
+    t = np.arange(n) / 100.0  # 600 s, 95 cycles, the envelope down to e^-30
+    x = 3.0 + sdof.free_response(wn, zeta, t, 1.0, 0.0) + 0.01 * rng.standard_normal(n)
+    sizes = []
+    real_kernel = sdof_module._Kernel
+
+    def counting(z, wt):
+        sizes.append(np.size(wt))
+        return real_kernel(z, wt)
+
+    monkeypatch.setattr(sdof_module, "_Kernel", counting)
+    fit = identify.fit_free_decay(t, x)
+    assert fit.quality == "ok"
+    assert abs(fit.natural_frequency - wn) < 5 * fit.natural_frequency_std
+    assert abs(fit.damping_ratio - zeta) < 5 * fit.damping_ratio_std
+    assert fit.offset == pytest.approx(3.0, abs=1e-3)
+    assert 0 < sum(s == n for s in sizes) <= 60
+
+
+def test_a_long_record_of_noise_costs_a_bounded_search(monkeypatch):
+    # Pure noise is the costly case: every start is tried, and each fits badly. Over the
+    # whole record the search is bounded by the two sub-record starts (100 evaluations
+    # each, Jacobian columns included); the full cascade of starts on the whole record
+    # takes about 800 evaluations here.
+    from mechlti import sdof as sdof_module
+
+    monkeypatch.setattr(identify, "START_SAMPLES", 2_000)
+    n = 60_000
+    t = np.arange(n) / 1000.0
+    x = np.random.default_rng(1).standard_normal(n)
+    sizes = []
+    real_kernel = sdof_module._Kernel
+    monkeypatch.setattr(sdof_module, "_Kernel",
+                        lambda z, wt: sizes.append(np.size(wt)) or real_kernel(z, wt))
+    from mechlti import MechltiWarning
+
+    with pytest.warns(MechltiWarning, match="explains only"):
+        fit = identify.fit_free_decay(t, x)
+    assert fit.quality != "ok"
+    assert sum(s == n for s in sizes) <= 2 * 3 * 100
