@@ -29,7 +29,11 @@ def as_real(value, name: str) -> np.ndarray:
         raise TypeError(f"{name} must be a real number, not a boolean; got {value!r}")
     if isinstance(value, numbers.Complex) and not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be real; got complex value {value!r}")
-    arr = np.asarray(value)
+    try:
+        arr = np.asarray(value)
+    except ValueError:  # a ragged nesting of sequences
+        raise ValueError(f"{name} must be a real number or a (rectangular) array of real "
+                         f"numbers; got a ragged sequence") from None
     if arr.dtype.kind == "c":
         raise TypeError(f"{name} must be real; got a complex array")
     if arr.dtype.kind == "b":
@@ -120,6 +124,19 @@ def refuse_out_of_range(bad: np.ndarray, what: str, **named: np.ndarray) -> None
         args = ", ".join(f"{k}={float(np.broadcast_to(v, bad.shape)[at])!r}"
                          for k, v in named.items())
         raise ValueError(f"{what} is outside the float64 range (about 1.8e308) for {args}")
+
+
+def representable(what: str, compute, hint: str):
+    """``compute()`` with floating-point warnings silenced, refusing a result (an array or a
+    tuple of arrays and None) with an entry that is not a finite number: the ``ValueError``
+    says that ``what`` left the float64 range and gives ``hint``, which names the arguments
+    to change."""
+    with np.errstate(all="ignore"):
+        result = compute()
+    for part in (result if isinstance(result, tuple) else (result,)):
+        if part is not None and not np.all(np.isfinite(np.asarray(part))):
+            raise ValueError(f"{what} is outside the float64 range (about 1.8e308): {hint}")
+    return result
 
 
 def uniform_step(t: np.ndarray, reason: str, rtol: float) -> float:

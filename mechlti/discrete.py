@@ -142,9 +142,17 @@ def zoh(system, sampling_time):
     sys = _continuous(system)
     A, B = np.asarray(sys.A, float), np.asarray(sys.B, float)
     n, m = B.shape
+    # Gamma is linear in B: B enters divided by its largest entry (and Gamma is multiplied
+    # back), so that a huge input gain (a tiny mass) does not swamp the exponential's scaling
+    beta = float(np.max(np.abs(B))) if B.size else 0.0
+    beta = beta if beta > 0.0 else 1.0
     aug = np.zeros((n + m, n + m))
-    aug[:n, :n] = A * T
-    aug[:n, n:] = B * T
+    with np.errstate(over="ignore"):
+        aug[:n, :n] = A * T
+        aug[:n, n:] = (B / beta) * T
+    if not np.all(np.isfinite(aug)):
+        raise ValueError(f"sampling_time {T!r} s is too long for this system: A T or B T "
+                         "overflows")
     scale = float(np.max(np.sum(np.abs(A), axis=0))) * T if A.size else 0.0
     if scale > 1e8:  # scaling and squaring errs by about 1e-16 ||A|| T on a mode that rings
         lam = np.linalg.eigvals(A)
@@ -158,7 +166,9 @@ def zoh(system, sampling_time):
     if not np.all(np.isfinite(e)):
         raise ValueError(f"sampling_time {T!r} s is too long for this system: e^(A T) "
                          "overflows")
-    return e[:n, :n], e[:n, n:]
+    gamma = _v.representable("Gamma, the input matrix of the ZOH model", lambda: e[:n, n:] * beta,
+                             "the system's input gain is too large for this sampling_time")
+    return e[:n, :n], gamma
 
 
 def zoh_ss(system, sampling_time, *, name: str | None = None):
@@ -580,13 +590,17 @@ def _simulate(system, sys, T, ua, x0a, C, D, N, n, method, return_states):
                              "classical damping, positive natural frequencies and no mode "
                              "within 1e-6 of critical damping; use method='dense'")
     if plan is not None:
-        y, x = _modal_simulation(plan, np.asarray(sys.B, float), C, D, T, ua, x0a,
-                                 return_states)
+        def run():
+            return _modal_simulation(plan, np.asarray(sys.B, float), C, D, T, ua, x0a,
+                                     return_states)
     else:
         phi, gamma = zoh(system, T)
         phi_block = zoh(system, T * BLOCK_LENGTH)[0] if N >= BLOCK_LENGTH else None
-        y, x = _lifted(phi, gamma, C, D, ua, x0a, return_states, phi_block=phi_block)
-    return y, x
+
+        def run():
+            return _lifted(phi, gamma, C, D, ua, x0a, return_states, phi_block=phi_block)
+    return _v.representable("the response", run,
+                            "scale u (or x0) down, or the system's gains")
 
 
 def simulate(system, sampling_time, u, x0=None, *, return_states: bool = False,

@@ -580,8 +580,15 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     M = np.empty((tt.size, 3))
     M[:, 2] = 1.0
 
+    # the search's frequency range: a thousandth of one cycle over the record to a thousand
+    # times the Nyquist frequency (outside it the record says nothing, and e^(A t) would
+    # overflow on the way)
+    log_lo = math.log(2e-3 * math.pi / tt[-1])
+    log_hi = math.log(1e3 * math.pi / float(np.min(np.diff(tt))))
+
     def design(theta):  # one kernel evaluation: the first row of e^(A t), both columns
-        wn, zeta = math.exp(theta[0]), abs(theta[1])
+        wn = math.exp(min(max(float(theta[0]), log_lo), log_hi))
+        zeta = min(abs(float(theta[1])), 1e8)
         k = sdof._Kernel(np.full(tt.size, zeta), wn * tt)
         M[:, 0] = k.phi11()
         M[:, 1] = k.q / wn
@@ -648,8 +655,9 @@ def fit_free_decay(t, x) -> FreeDecayFit:
                 best = sol
         if best is not None and 2 * best.cost < 0.1 * ss_tot and abs(best.x[1]) < 0.5:
             break
-    theta = best.x
-    wn, zeta = math.exp(theta[0]), abs(float(theta[1]))
+    theta = np.array([min(max(float(best.x[0]), log_lo), log_hi),
+                      min(abs(float(best.x[1])), 1e8)])
+    wn, zeta = math.exp(theta[0]), float(theta[1])
     M = design(theta)
     coef, *_ = np.linalg.lstsq(M, x, rcond=None)  # the reported coefficients: lstsq
     r = M @ coef - x
@@ -680,6 +688,9 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     if not wn_std <= 0.2 * wn:
         doubts.append(f"the record does not determine the natural frequency (standard "
                       f"deviation {wn_std:.3g} against {wn:.3g} rad/s)")
+    if not log_lo + 0.01 < theta[0] < log_hi - 0.01 or zeta >= 1e8:
+        doubts.append("the search ended at the edge of the range the record can determine "
+                      f"(natural frequency {wn:.3g} rad/s, damping ratio {zeta:.3g})")
     if best.status == 0:
         doubts.append(f"the search stopped at its limit of {limit} evaluations, not at an "
                       "optimum")
@@ -799,18 +810,32 @@ def half_power(frequency, frf, *, kind: FRFKind = "receptance", hz: bool = False
         mag = mag[::-1]
         if not np.all(np.isfinite(w)):
             raise ValueError("accelerance data must not include frequency 0")
-    inv = 1.0 / (mag * mag)
+    # frequencies in units of the peak's and magnitudes in units of the peak: the method is
+    # invariant to both scales, and neither w^2 nor 1/|H|^2 can overflow or underflow
+    i = int(np.argmax(mag))
+    w_unit, mag_unit = float(w[i]), float(mag[i])
+    if w_unit == 0.0:
+        raise ValueError("the FRF peak lies at the edge of the data: the resonance must be "
+                         "inside the frequency range")
+    w, mag = w / w_unit, mag / mag_unit
+    with np.errstate(divide="ignore"):  # a zero magnitude is an infinite 1/|H|^2
+        inv = 1.0 / (mag * mag)
     u = w * w
     # g(u) = u^q / |H|^2 is exactly quadratic in u = w^2 (q = 0 receptance, 1 mobility;
     # the accelerance was turned into a receptance in 1/w): local quadratics through three
     # samples give the peak and the crossings without interpolation error
     q = 1 if power == 1 else 0
     g = inv * u**q
-    i = int(np.argmax(mag))
     if i == 0 or i == mag.size - 1:
         raise ValueError("the FRF peak lies at the edge of the data: the resonance must be "
                          "inside the frequency range")
-    ga, gb, gc = np.polyfit(u[i - 1:i + 2], g[i - 1:i + 2], 2)
+    def quadratic(sel):
+        if not np.all(np.isfinite(g[sel])):
+            raise ValueError("frf has a zero magnitude next to its peak or a half-power point: "
+                             "no resonance the half-power method can read")
+        return np.polyfit(u[sel], g[sel], 2)
+
+    ga, gb, gc = quadratic(slice(i - 1, i + 2))
     if q == 0 and ga > 0 and u[i - 1] <= -gb / (2 * ga) <= u[i + 1]:
         u_peak = -gb / (2 * ga)
         inv_peak = gc - gb * gb / (4 * ga)
@@ -827,7 +852,7 @@ def half_power(frequency, frf, *, kind: FRFKind = "receptance", hz: bool = False
             if inv[k] >= level >= inv[j]:
                 sel = sorted({j, k, k + 1 if indices.step > 0 else k - 1} & set(range(u.size)))
                 if len(sel) == 3:
-                    c2, c1, c0 = np.polyfit(u[sel], g[sel], 2)
+                    c2, c1, c0 = quadratic(sel)
                     # g(u) = level u^q on [u_j, u_k]
                     roots = np.roots([c2, c1 - (level if q else 0.0), c0 - (0.0 if q else level)])
                     lo_u, hi_u = min(u[j], u[k]), max(u[j], u[k])
@@ -855,12 +880,16 @@ def half_power(frequency, frf, *, kind: FRFKind = "receptance", hz: bool = False
         zeta = math.sqrt(0.5 * (1 - 1 / math.sqrt(1 + q * q)))
         wn = math.sqrt((lo + hi) / (2 * (1 - 2 * zeta * zeta)))
         approx = (w2 - w1) / (2 * wp)
-        if power == 2:  # back from 1/w
-            wn, wp, w1, w2 = 1 / wn, 1 / wp, 1 / w2, 1 / w1
-            approx = (w2 - w1) / (2 * wp)
+    wn, wp, w1, w2 = wn * w_unit, wp * w_unit, w1 * w_unit, w2 * w_unit
+    if power == 2:  # back from 1/w
+        wn, wp, w1, w2 = 1 / wn, 1 / wp, 1 / w2, 1 / w1
+        approx = (w2 - w1) / (2 * wp)
+    peak = mag_unit / math.sqrt(inv_peak) if inv_peak > 0 else math.nan
+    if not all(map(math.isfinite, (wn, zeta, approx, wp, w1, w2, peak))):
+        raise ValueError("frf gives half-power results outside the float64 range")
     return HalfPowerResult(natural_frequency=wn, damping_ratio=zeta,
                            damping_ratio_approximate=approx, peak_frequency=wp,
-                           peak_magnitude=float(1 / math.sqrt(inv_peak)), lower_frequency=w1,
+                           peak_magnitude=peak, lower_frequency=w1,
                            upper_frequency=w2, kind=kind)
 
 
@@ -913,9 +942,14 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
         if keep.sum() < 5:
             raise ValueError(f"band {band!r} holds {int(keep.sum())} points; at least 5 needed")
         w, H = w[keep], H[keep]
+    # fitted in units of the highest frequency and of the largest magnitude, so that no
+    # power of w or |H|^2 overflows or underflows: H = A_u h_u w_u^(2 - p) shape(w / w_u)
+    w_unit, h_unit = float(w[-1]), float(np.max(np.abs(H)))
+    band_edges = float(w[0]), float(w[-1])
+    w, H = w / w_unit, H / h_unit
 
     def residual(theta):
-        shape = _frf_shape(w, math.exp(theta[0]), abs(theta[1]), power)
+        shape = _frf_shape(w, math.exp(min(float(theta[0]), 700.0)), abs(theta[1]), power)
         A = np.vdot(shape, H) / np.vdot(shape, shape)
         r = A * shape - H
         return np.concatenate([r.real, r.imag])
@@ -940,20 +974,26 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
         # fits that miss it
         if 2 * best.cost <= 0.01 * norm2 and abs(best.x[1]) > 1e-6:
             break
-    wn, zeta = math.exp(best.x[0]), abs(float(best.x[1]))
-    shape = _frf_shape(w, wn, zeta, power)
-    A = complex(np.vdot(shape, H) / np.vdot(shape, shape))
-    r = A * shape - H
+    wn_u, zeta = math.exp(min(float(best.x[0]), 700.0)), abs(float(best.x[1]))
+    shape = _frf_shape(w, wn_u, zeta, power)
+    A_u = complex(np.vdot(shape, H) / np.vdot(shape, shape))
+    r = A_u * shape - H
     rel = float(np.linalg.norm(r) / np.linalg.norm(H))
     ss_tot = float(np.sum(np.abs(H - H.mean()) ** 2))
     r2 = 1 - float(np.sum(np.abs(r) ** 2)) / ss_tot
+    with np.errstate(over="ignore", invalid="ignore"):
+        wn = wn_u * w_unit
+        A = A_u * h_unit * w_unit ** (2 - power)
+    if not (math.isfinite(wn) and np.isfinite(A)):
+        raise ValueError(f"frf and frequency give a natural frequency or modal constant outside "
+                         f"the float64 range (wn = {wn!r}, A = {A!r})")
     doubts = []
     if zeta < 1e-8:
         doubts.append("the damping ratio ended at its bound 0")
     span = w[-1] - w[0]
-    if not (w[0] + 0.01 * span < wn < w[-1] - 0.01 * span):
+    if not (w[0] + 0.01 * span < wn_u < w[-1] - 0.01 * span):
         doubts.append(f"the natural frequency {wn:.6g} rad/s ended at or beyond the edge of "
-                      f"the band [{w[0]:.6g}, {w[-1]:.6g}]")
+                      f"the band [{band_edges[0]:.6g}, {band_edges[1]:.6g}]")
     if not rel <= 0.3:
         doubts.append(f"the single mode leaves a relative residual of {rel:.3g} (another mode "
                       "in the band, or noise): narrow the band around one peak")

@@ -1215,7 +1215,7 @@ class LagrangeModel:
             raise ValueError(f"the point {self._describe(eq)} is not an equilibrium: the static "
                              f"equations leave {off:.2g} of their terms' size (use "
                              "equilibria() to find the roots, or check=False)")
-        sym = 0.5 * (M + M.T)
+        sym = 0.5 * M + 0.5 * M.T  # halves first: M + M.T may overflow
         if np.any(M) and np.any(np.linalg.eigvalsh(sym) <= 0):
             raise ValueError(f"the mass matrix at the equilibrium is not positive definite: "
                              f"{M.tolist()}")

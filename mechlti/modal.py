@@ -18,6 +18,7 @@ The functions take the matrices, or a :class:`mechlti.MultiDofSystem`, whose met
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Literal
 
@@ -187,6 +188,40 @@ def _sign_convention(shapes: np.ndarray) -> np.ndarray:
     return shapes * signs
 
 
+def _eigenproblem(M, K):
+    """Eigenvalues ω² (ascending) and M-orthonormal vectors of K φ = ω² M φ.
+
+    eigh of K and M each divided by its largest entry, so that neither the problem nor the
+    eigenvalues overflow on the way: ω² = (kK/kM) λ' and φ = φ'/√kM. Eigenvalues outside
+    the float64 range are refused, naming stiffness and mass.
+    """
+    from scipy import linalg
+
+    kM, kK, ratio = _scales(M, K)
+    lam, phi = linalg.eigh(K / kK if kK > 0.0 else K, M / kM)
+    with np.errstate(over="ignore", under="ignore"):
+        lam = lam * ratio
+    if not np.all(np.isfinite(lam)):
+        raise ValueError(f"stiffness and mass put the eigenvalues omega^2 past the float64 "
+                         f"range (largest entries {kK!r} and {kM!r})")
+    return lam, phi / np.sqrt(kM)
+
+
+def _scales(M, K):
+    """Largest entries kM, kK of M and K and their ratio; refuses a ratio (the scale of
+    ω²) outside the float64 range, naming stiffness and mass."""
+    kM = float(np.max(np.abs(M)))
+    kK = float(np.max(np.abs(K)))
+    if kM == 0.0:
+        raise ValueError("mass must be positive definite; got a zero matrix")
+    with np.errstate(over="ignore", under="ignore"):
+        ratio = kK / kM
+    if kK > 0.0 and not np.finfo(float).tiny <= ratio < np.inf:
+        raise ValueError(f"stiffness/mass ratio {kK!r}/{kM!r} puts the eigenvalues omega^2 "
+                         f"outside the float64 range (about 2.2e-308 to 1.8e308)")
+    return kM, kK, ratio
+
+
 def normal_modes(mass, stiffness, damping=None, *, normalization: Normalization = "mass"
                  ) -> NormalModes:
     r"""Undamped natural frequencies and mode shapes of the pair (K, M).
@@ -226,7 +261,6 @@ def normal_modes(mass, stiffness, damping=None, *, normalization: Normalization 
     >>> modes.natural_frequencies.round(6).tolist()
     [7.653669, 14.142136, 18.477591]
     """
-    from scipy import linalg
 
     if normalization not in ("mass", "max", "unit"):
         raise ValueError(f"normalization must be 'mass', 'max' or 'unit'; got {normalization!r}")
@@ -234,20 +268,7 @@ def normal_modes(mass, stiffness, damping=None, *, normalization: Normalization 
     n = M.shape[0]
     K = _square(stiffness, "stiffness", n)
     C = np.zeros((n, n)) if damping is None else _square(damping, "damping", n)
-    # eigh of K and M each divided by its largest entry, so that neither the problem nor
-    # the eigenvalues overflow on the way; omega^2 = (kK/kM) lambda' and phi = phi'/sqrt(kM)
-    kM = float(np.max(np.abs(M)))
-    kK = float(np.max(np.abs(K)))
-    if kM == 0.0:
-        raise ValueError("mass must be positive definite; got a zero matrix")
-    with np.errstate(over="ignore", under="ignore"):
-        ratio = kK / kM
-    if kK > 0.0 and not np.finfo(float).tiny <= ratio < np.inf:
-        raise ValueError(f"stiffness/mass ratio {kK!r}/{kM!r} puts the eigenvalues omega^2 "
-                         f"outside the float64 range (about 2.2e-308 to 1.8e308)")
-    lam, phi = linalg.eigh(K / kK if kK > 0.0 else K, M / kM)
-    lam = lam * ratio
-    phi = phi / np.sqrt(kM)
+    lam, phi = _eigenproblem(M, K)
     scale = float(np.max(np.abs(lam))) if lam.size else 0.0
     rigid = np.abs(lam) <= _RIGID_ULPS * max(n, 1) * np.finfo(float).eps * scale
     lam = np.where(rigid, 0.0, lam)
@@ -266,12 +287,13 @@ def normal_modes(mass, stiffness, damping=None, *, normalization: Normalization 
     c_modal = np.diag(Cm).copy()
     off = Cm - np.diag(c_modal)
     with np.errstate(divide="ignore", invalid="ignore"):
-        norm = np.sqrt(np.abs(np.outer(c_modal, c_modal)))
-        coupling = np.where(off == 0.0, 0.0, np.abs(off) / norm)
+        root = np.sqrt(np.abs(c_modal))  # the product of two modal dampings may overflow
+        coupling = np.where(off == 0.0, 0.0, np.abs(off) / root[:, None] / root[None, :])
     nonprop = float(np.max(coupling)) if n > 1 else 0.0
     elastic = np.array([k == "elastic" for k in kinds])
     with np.errstate(divide="ignore", invalid="ignore"):
-        zeta = np.where(elastic, c_modal / (2.0 * np.sqrt(np.abs(k_modal * m_modal))), np.nan)
+        zeta = np.where(elastic, c_modal / (2.0 * np.sqrt(np.abs(k_modal))
+                                            * np.sqrt(np.abs(m_modal))), np.nan)
     return NormalModes(
         natural_frequencies=np.sqrt(np.abs(lam)), eigenvalues=lam, kinds=kinds, shapes=phi,
         modal_masses=m_modal, modal_stiffnesses=k_modal, modal_dampings=c_modal,
@@ -358,7 +380,13 @@ def complex_modes(state_matrix) -> ComplexModes:
     from scipy import linalg
 
     A = _square(state_matrix, "state_matrix")
-    lam, W, V = linalg.eig(A, left=True, right=True)
+    # eig of A divided by a power of two near its largest entry: scipy.linalg.eig caps the
+    # eigenvalues of a matrix with entries past about 1e138 (it returned -1.5e138 for
+    # -1e150); the power of two keeps the scaling exact
+    top = float(np.max(np.abs(A))) if A.size else 0.0
+    s = 2.0 ** math.frexp(top)[1] if top > 0.0 else 1.0
+    lam, W, V = linalg.eig(A / s, left=True, right=True)
+    lam = lam * s
     mod = np.abs(lam)
     lam = np.where(np.abs(lam.imag) <= 1e-12 * mod, lam.real + 0j, lam)
     order = np.lexsort((-lam.imag, mod))
@@ -418,8 +446,16 @@ def rayleigh_coefficients(frequencies, damping_ratios):
                          f"shapes {w.shape} and {z.shape}")
     if w[0] == w[1]:
         raise ValueError(f"frequencies must be distinct; got {w.tolist()}")
-    A = np.array([[1 / (2 * w[0]), w[0] / 2], [1 / (2 * w[1]), w[1] / 2]])
-    alpha, beta = np.linalg.solve(A, z)
+    # the 2 x 2 solve of zeta_j = alpha/(2 w_j) + beta w_j/2 in closed form, written in
+    # r = w_lo/w_hi <= 1 so that no product of frequencies overflows
+    (lo, z_lo), (hi, z_hi) = sorted(zip(w.tolist(), z.tolist(), strict=True))
+    r = lo / hi
+    d = (1.0 - r) * (1.0 + r)
+    alpha = 2.0 * lo * (z_lo - z_hi * r) / d
+    beta = 2.0 * (z_hi - z_lo * r) / d / hi
+    if not (np.isfinite(alpha) and np.isfinite(beta)):
+        raise ValueError(f"frequencies {w.tolist()} and damping_ratios {z.tolist()} give Rayleigh "
+                         "coefficients outside the float64 range")
     return float(alpha), float(beta)
 
 
@@ -447,7 +483,8 @@ def rayleigh_damping(mass, stiffness, alpha, beta) -> np.ndarray:
     K = _square(stiffness, "stiffness", M.shape[0])
     a = _v.scalar(alpha, "alpha", _v.nonnegative)
     b = _v.scalar(beta, "beta", _v.nonnegative)
-    return a * M + b * K
+    return _v.representable("alpha mass + beta stiffness", lambda: a * M + b * K,
+                            "scale alpha, beta, mass or stiffness down")
 
 
 def modal_damping(mass, stiffness, damping_ratios) -> np.ndarray:
@@ -482,8 +519,13 @@ def modal_damping(mass, stiffness, damping_ratios) -> np.ndarray:
         raise ValueError("stiffness must be positive semidefinite for modal damping; it has "
                          "an unstable mode")
     MPhi = modes.mass @ modes.shapes
-    C = MPhi @ np.diag(2.0 * z * modes.natural_frequencies) @ MPhi.T
-    return 0.5 * (C + C.T)
+
+    def build():
+        C = MPhi @ np.diag(2.0 * z * modes.natural_frequencies) @ MPhi.T
+        return 0.5 * (C + C.T)
+
+    return _v.representable("the damping matrix", build,
+                            "damping_ratios too large for this mass and stiffness")
 
 
 def mac(shapes_a, shapes_b) -> np.ndarray:
@@ -507,22 +549,34 @@ def mac(shapes_a, shapes_b) -> np.ndarray:
     >>> mac([[1.0, 1.0], [1.0, -1.0]], [[2.0], [2.0]]).round(12).tolist()
     [[1.0], [0.0]]
     """
-    a = np.asarray(shapes_a)
-    b = np.asarray(shapes_b)
-    for x, name in ((a, "shapes_a"), (b, "shapes_b")):
-        if x.dtype.kind not in "biufc" or not np.all(np.isfinite(x)):
-            raise ValueError(f"{name} must be a finite numeric array")
+    def shapes(value, name):
+        try:
+            x = np.asarray(value)
+        except ValueError:  # ragged
+            x = None
+        if x is None or x.dtype.kind not in "iufc" or x.size == 0 or x.ndim > 2:
+            raise ValueError(f"{name} must be a non-empty 1-D or 2-D numeric array (a shape "
+                             f"per column); got {value!r:.60}")
+        if not np.all(np.isfinite(x)):
+            raise ValueError(f"{name} must be finite; got a NaN or infinite entry")
+        return x
+
+    a, b = shapes(shapes_a, "shapes_a"), shapes(shapes_b, "shapes_b")
     a = a.reshape(-1, 1) if a.ndim == 1 else a
     b = b.reshape(-1, 1) if b.ndim == 1 else b
     if a.ndim != 2 or b.ndim != 2 or a.shape[0] != b.shape[0]:
         raise ValueError(f"shapes_a and shapes_b must have one row per degree of freedom, "
                          f"alike; got shapes {a.shape} and {b.shape}")
-    na = np.einsum("ij,ij->j", np.conj(a), a).real
-    nb = np.einsum("ij,ij->j", np.conj(b), b).real
-    if np.any(na == 0) or np.any(nb == 0):
-        raise ValueError("shapes_a and shapes_b must not hold a zero shape")
-    cross = np.conj(a).T @ b
-    return np.abs(cross) ** 2 / np.outer(na, nb)
+    # MAC does not depend on the shapes' scale: each is divided by its largest entry and
+    # then by its norm, so that neither the norms nor the products overflow or underflow
+    unit = []
+    for x in (a, b):
+        top = np.max(np.abs(x), axis=0)
+        if np.any(top == 0):
+            raise ValueError("shapes_a and shapes_b must not hold a zero shape")
+        x = x / top
+        unit.append(x / np.linalg.norm(x, axis=0))
+    return np.minimum(np.abs(np.conj(unit[0]).T @ unit[1]) ** 2, 1.0)
 
 
 # ----------------------------------------------------------------------------------------
@@ -638,14 +692,19 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
         phi = nm.shapes[:, :m]
         lam = nm.eigenvalues[:m]
         c = nm.modal_dampings[:m]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            modal = 1.0 / (lam[None, :] - (w**2)[:, None] + 1j * w[:, None] * c[None, :])
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            den = lam[None, :] - (w**2)[:, None] + 1j * w[:, None] * c[None, :]
+            if np.any(den == 0):  # as the direct route: no number to give there
+                raise ValueError("the dynamic stiffness is singular at a frequency given (an "
+                                 "undamped natural frequency, or 0 for a free structure)")
+            modal = 1.0 / den
         # one real matrix product: (pairs x modes) @ (modes x 2F), the modal receptances'
         # real and imaginary parts interleaved, read back as complex (pairs x F)
         modal_ri = np.ascontiguousarray(modal.T).view(float)  # (m, 2F)
         right = phi.T @ Ein  # (m, i)
         W = (phi[out][:, None, :] * right.T[None, :, :]).reshape(-1, m).T  # (m, o*i)
-        full = (W.T @ modal_ri).view(complex).reshape(out.size, cols.size, w.size)
+        with np.errstate(over="ignore", invalid="ignore"):  # checked below
+            full = (W.T @ modal_ri).view(complex).reshape(out.size, cols.size, w.size)
         H = np.moveaxis(full, -1, 0)  # (F, o, i), python-control's layout transposed
         if residual and m < n:
             rest = nm.shapes[:, m:]
@@ -655,8 +714,11 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
             R = (rest[out] / lam_rest) @ (rest.T @ Ein)
             H = H + R[None]
     if p:
-        H = H * ((1j * w) ** p)[:, None, None]
-    return H
+        with np.errstate(over="ignore", invalid="ignore"):  # checked below
+            H = H * ((1j * w) ** p)[:, None, None]
+    return _v.representable("the FRF", lambda: H, "rescale frequency, mass, stiffness or "
+                            "damping (a receptance past 1.8e308, or a frequency whose power "
+                            "overflows)")
 
 
 # ----------------------------------------------------------------------------------------

@@ -887,11 +887,12 @@ def _matrix(value, name: str, n: int | None):
 def _square_symmetric(value, name: str, n: int | None):
     a = _matrix(value, name, n)
     scale = max(float(np.max(np.abs(a))), np.finfo(float).tiny)
-    asym = float(np.max(np.abs(a - a.T)))
-    if asym > 1e-12 * scale:
-        raise ValueError(f"{name} must be symmetric; got max |{name} - {name}.T| = {asym:.3g} "
-                         f"(relative {asym / scale:.3g})")
-    return 0.5 * (a + a.T)
+    b = a / scale  # entries near the float64 limit: their differences must not overflow
+    asym = float(np.max(np.abs(b - b.T)))
+    if asym > 1e-12:
+        raise ValueError(f"{name} must be symmetric; got max |{name} - {name}.T| = "
+                         f"{asym * scale:.3g} (relative {asym:.3g})")
+    return (0.5 * (b + b.T)) * scale
 
 
 class MultiDofSystem:
@@ -972,6 +973,14 @@ class MultiDofSystem:
                                          [f"x{i + 1}" for i in range(n)]))
         self._inputs = tuple(_names(inputs, "inputs", E.shape[1],
                                     [f"F{j + 1}" for j in range(E.shape[1])]))
+        # the state matrices hold M^-1 K, M^-1 (C + G) and M^-1 E: their scales must be floats
+        kM, _, _ = modal._scales(M, K)
+        for a, what in ((C, "damping"), (gyro, "gyroscopic"), (E, "input_matrix")):
+            with np.errstate(over="ignore"):
+                ratio = float(np.max(np.abs(a))) / kM if a.size else 0.0
+            if not ratio < np.inf:
+                raise ValueError(f"{what}/mass ratio {float(np.max(np.abs(a)))!r}/{kM!r} "
+                                 f"overflows float64: the state matrix would hold it")
         for a in (M, C, K, E, gyro):
             a.setflags(write=False)
         self._M, self._C, self._K, self._E, self._G = M, C, K, E, gyro
@@ -1020,9 +1029,7 @@ class MultiDofSystem:
     def natural_frequencies(self) -> np.ndarray:
         """Undamped natural frequencies, ascending, :math:`\\sqrt{\\lambda(\\mathbf K, \\mathbf M)}` [rad/s]
         """
-        from scipy import linalg
-
-        lam = linalg.eigh(self._K, self._M, eigvals_only=True)
+        lam, _ = modal._eigenproblem(self._M, self._K)  # scaled: no overflow on the way
         return np.sqrt(np.maximum(lam, 0.0))
 
     def state_matrices(self):
@@ -1158,8 +1165,33 @@ class MultiDofSystem:
         Returns
         -------
         ComplexModes
+
+        Warns
+        -----
+        MechltiWarning
+            When K is nonsingular (no rigid-body mode) yet an eigenvalue is below the
+            eigensolver's resolution, 4 n eps max|A| (n states): damping so heavy
+            against the stiffness that the slow real eigenvalue is lost in rounding.
         """
-        return modal.complex_modes(self.state_matrices()[0])
+        A = self.state_matrices()[0]
+        modes = modal.complex_modes(A)
+        resolution = 4 * A.shape[0] * np.finfo(float).eps * float(np.max(np.abs(A)))
+        unresolved = np.abs(modes.eigenvalues) <= resolution
+        if unresolved.any():
+            omega2, _ = modal._eigenproblem(self._M, self._K)
+            top = float(np.max(np.abs(omega2)))
+            if top > 0 and np.all(np.abs(omega2) > 1e3 * omega2.size * np.finfo(float).eps * top):
+                import warnings
+
+                from ._warnings import MechltiWarning
+
+                warnings.warn(f"complex_modes: {int(unresolved.sum())} eigenvalue(s) below the "
+                              f"eigensolver's resolution ({resolution:.3g} rad/s) although the "
+                              "stiffness has no rigid-body mode: the damping is too large "
+                              "against the stiffness to resolve the slow overdamped "
+                              "eigenvalues; they are reported as 0", MechltiWarning,
+                              stacklevel=2)
+        return modes
 
     def frf(self, frequency, *, kind: str = "receptance", dofs=None, inputs=None,
             method: str = "auto", modes: int | None = None, residual: bool = False):
