@@ -9,7 +9,7 @@ import sys
 import pytest
 from conftest import REPO
 
-SCRIPTS = sorted(glob.glob(os.path.join(REPO, "examples", "*.py")))
+SCRIPTS = sorted(glob.glob(os.path.join(REPO, "examples", "*", "*.py")))
 
 # For each script: (a pattern whose groups are numbers in its output, the values they must
 # have, the tolerance). The values are the book's, to its printed digits, where the script
@@ -59,6 +59,9 @@ EXPECTED = {
     # the peak checked against solve_ivp of the two pieces at rtol 1e-12: 0.035361305 m
     "plot_thruster_pulse.py": (r"peak displacement ([\d.]+) m", (0.0353613,), 5e-8),
     "plot_vehicle_bump.py": (r"undamped, r = 1: max z/B = ([\d.]+)", (1.570796,), 5e-7),
+    # closed-form ZOH and control.c2d agree to rounding; simulate equals forced_response
+    "plot_zoh_landing_gear.py": (r"Phi ([\d.e+-]+), Gamma ([\d.e+-]+)\n.*difference\| ([\d.e+-]+) m",
+                                 (0.0, 0.0, 0.0), 1e-12),
 }
 
 

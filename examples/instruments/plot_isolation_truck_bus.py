@@ -1,4 +1,6 @@
-"""Vibration isolation: the pneumatic hammer, and the truck against the bus (Section 2.7.7.1).
+"""
+Vibration isolation: the pneumatic hammer, and the truck against the bus (Section 2.7.7.1)
+==========================================================================================
 
 The force a vibrating tool passes to the operator's hands, and the motion a road passes to
 a vehicle body, are both scaled by the transmissibility mu_F(r, zeta). It is 1 at

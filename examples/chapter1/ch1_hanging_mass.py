@@ -1,4 +1,6 @@
-"""Mass hanging on a spring and a dashpot: where the coordinate starts (Ex. 1.10.4).
+"""
+Mass hanging on a spring and a dashpot: where the coordinate starts (Ex. 1.10.4)
+================================================================================
 
 Measured from the unloaded spring, xi obeys m xi'' + c xi' + k xi = m g, a constant input,
 and the equilibrium xi_E = m g / k comes out of the symbolic route. Measured from that

@@ -1,4 +1,6 @@
-"""Damping of a test pad identified from an impulse test (Angeles, Example 2.4.2).
+"""
+Damping of a test pad identified from an impulse test (Angeles, Example 2.4.2)
+==============================================================================
 
 A ball dropped from 1 m bounces elastically off a pad of 100 times its mass. The pad's
 recorded response peaks at 0.022 m and, five cycles later, at 0.005 m; the period is

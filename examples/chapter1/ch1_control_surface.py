@@ -1,4 +1,6 @@
-"""Aircraft control surface driven by motion and by torque (Ex. 1.6.9).
+"""
+Aircraft control surface driven by motion and by torque (Ex. 1.6.9)
+===================================================================
 
 A bar hangs from a slider positioned by a stepper motor, u(t), and a second motor applies a
 torque tau(t); a spring and a dashpot tie the bar to a second slider. The generalized force

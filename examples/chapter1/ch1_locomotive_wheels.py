@@ -1,4 +1,6 @@
-"""Locomotive wheels and coupler bar: a configuration-dependent mass (Ex. 1.6.4).
+"""
+Locomotive wheels and coupler bar: a configuration-dependent mass (Ex. 1.6.4)
+=============================================================================
 
 Two wheels roll on a rail, joined by a bar pinned a distance b from their centres. The
 generalized mass 3 m a^2 + M (a^2 + 2 a b cos theta + b^2) changes with the angle, and the

@@ -1,4 +1,6 @@
-"""An electronics box on a mount, designed against a 50 g, 11 ms half-sine shock.
+"""
+An electronics box on a mount, designed against a 50 g, 11 ms half-sine shock
+=============================================================================
 
 The box (20 kg) may see at most 10 g. ``design_isolator_for`` finds the stiffest mount
 (10 % damping) whose exact peak transmitted acceleration is 10 g; the figure shows the

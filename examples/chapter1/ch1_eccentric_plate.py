@@ -1,4 +1,6 @@
-"""Eccentric plate rolling on a pin (Ex. 1.6.1, 1.6.7, 1.9.3 and 1.10.3).
+"""
+Eccentric plate rolling on a pin (Ex. 1.6.1, 1.6.7, 1.9.3 and 1.10.3)
+=====================================================================
 
 A plate with a bore of radius a rolls on a pin of radius b = a/2; its mass centre lies
 d = 3a/2 from the bore's centre. The equilibria are psi = 0 and psi = pi (both stable while

@@ -1,5 +1,6 @@
-"""Overhead crane: a rod hanging from a cart whose motion is prescribed (Ex. 1.6.5, 1.6.6,
-1.9.1 and 1.10.1).
+"""
+Overhead crane: a rod hanging from a cart whose motion is prescribed (Ex. 1.6.5, 1.6.6, 1.9.1 and 1.10.1)
+=========================================================================================================
 
 A constant cart acceleration a tilts the rod to tan(theta_E) = a / g; about that rod-down
 equilibrium the undamped rod oscillates at wn = sqrt(3 sqrt(a^2 + g^2) / (2 l)), and the

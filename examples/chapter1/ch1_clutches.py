@@ -1,4 +1,6 @@
-"""Hydraulic clutches: a first-order model and a rotor with no stiffness (Ex. 1.6.10, 1.6.11).
+"""
+Hydraulic clutches: a first-order model and a rotor with no stiffness (Ex. 1.6.10, 1.6.11)
+==========================================================================================
 
 A disk driven at the rate omega(t) drags, through a fluid dashpot c, a disk on an elastic
 shaft k: with no inertia the model is first order, thetadot = -(k/c) theta + omega. Driving

@@ -1,4 +1,6 @@
-"""Overhead transport with three links, Exercise 1.5 (Section 1.11).
+"""
+Overhead transport with three links, Exercise 1.5 (Section 1.11)
+================================================================
 
 The exercise gives the model thetaddot + (12/5) c/(m l^2) thetadot
 + (2 g / (5 l)) (4 sin theta - 3 cos theta) = 0. Written as energies, the equilibria are

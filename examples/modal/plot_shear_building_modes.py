@@ -1,4 +1,6 @@
-"""A five-storey shear building on a shaker table: modes, effective masses, FRF matrix.
+"""
+A five-storey shear building on a shaker table: modes, effective masses, FRF matrix
+===================================================================================
 
 Five equal floors (m = 2000 kg) on equal storey stiffnesses (k = 4e6 N/m), fixed at the
 base and free at the roof: a fixed-free chain, whose natural frequencies are

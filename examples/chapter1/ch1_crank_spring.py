@@ -1,4 +1,6 @@
-"""A crank held by a spring, then by a dashpot: nonlinear elements (Ex. 1.5.1 and 1.6.2).
+"""
+A crank held by a spring, then by a dashpot: nonlinear elements (Ex. 1.5.1 and 1.6.2)
+=====================================================================================
 
 A massless crank of length l carries at its tip a spring anchored a distance l from the
 pivot; the spring is unloaded when it is l long. The torque that holds the crank at the

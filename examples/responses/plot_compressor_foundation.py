@@ -1,4 +1,6 @@
-"""Force a reciprocating compressor passes to its foundation (Examples 2.8.5 and 2.8.6).
+"""
+Force a reciprocating compressor passes to its foundation (Examples 2.8.5 and 2.8.6)
+====================================================================================
 
 The slider displacement s(theta) = a cos(theta) + b sqrt(1 - rho^2 sin^2(theta)) is
 periodic; its Fourier coefficients come from samples over one revolution (the book's

@@ -1,4 +1,6 @@
-"""An accelerometer flat to 2 % up to 1 kHz on a random vibration test.
+"""
+An accelerometer flat to 2 % up to 1 kHz on a random vibration test
+===================================================================
 
 The test is 0.04 g²/Hz from 80 to 350 Hz with +3 and -3 dB/octave ramps from 20 Hz and
 to 2000 Hz (6.06 g rms). The accelerometer of ``design_accelerometer`` (ζ = 0.6336) is

@@ -1,5 +1,6 @@
-"""Simplified actuator: a link lifted by a spring, a dashpot and a hydraulic ram (Ex. 1.6.8,
-1.9.2 and 1.10.2).
+"""
+Simplified actuator: a link lifted by a spring, a dashpot and a hydraulic ram (Ex. 1.6.8, 1.9.2 and 1.10.2)
+===========================================================================================================
 
 With m g / (k a) = 2 - sqrt(2) and the ram idle, the link rests at 90, 180 and 270 deg.
 The two outer equilibria are asymptotically stable with wn = 1.029884 sqrt(k/m) and

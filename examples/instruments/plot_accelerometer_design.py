@@ -1,4 +1,6 @@
-"""Designing an accelerometer from a specification (Section 2.7.7.3).
+"""
+Designing an accelerometer from a specification (Section 2.7.7.3)
+=================================================================
 
 The reading z of a seismic accelerometer follows the base acceleration to within a
 fraction eps of its static sensitivity 1/omega_n^2 up to a frequency ratio r_max. The

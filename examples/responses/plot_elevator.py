@@ -1,4 +1,6 @@
-"""Elevator cable arrested suddenly: the undamped mass-spring (Angeles, Example 2.3.1).
+"""
+Elevator cable arrested suddenly: the undamped mass-spring (Angeles, Example 2.3.1)
+===================================================================================
 
 A cab of 14,000 N (the weight the book's solution uses; its statement adds up to
 13,734 N) hangs on a cable of stiffness 1000 kN/m. If the hoist stops dead while the

@@ -1,4 +1,6 @@
-"""Motor and cam with dry friction at the follower (Ex. 1.8.1 and 1.8.2).
+"""
+Motor and cam with dry friction at the follower (Ex. 1.8.1 and 1.8.2)
+=====================================================================
 
 An eccentric cam, driven through an elastic shaft whose far end turns by the prescribed
 angle theta(t), pushes a flat-faced follower loaded by N. Coulomb friction at the contact

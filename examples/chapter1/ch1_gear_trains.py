@@ -1,4 +1,6 @@
-"""Epicyclic train and rack and pinion: indifferent equilibria (Ex. 1.6.3, 1.9.4, 1.9.5).
+"""
+Epicyclic train and rack and pinion: indifferent equilibria (Ex. 1.6.3, 1.9.4, 1.9.5)
+=====================================================================================
 
 An arm carries a planet that rolls inside a fixed ring gear, in a horizontal plane; a pinion
 rolls on a rack. Neither has a potential energy that depends on its angle, so every

@@ -1,4 +1,6 @@
-"""A thruster testbed fired for a short time: response to a rectangular pulse (Ex. 2.5.1).
+"""
+A thruster testbed fired for a short time: response to a rectangular pulse (Ex. 2.5.1)
+======================================================================================
 
 The pulse F0 [u(t) - u(t - T)] is the difference of two shifted steps, so the response
 is (F0/m) [j_S(t) - j_S(t - T)]. The closed form is compared with python-control's
