@@ -28,6 +28,7 @@ __all__ = [
     "coulomb_equivalent_damping",
 ]
 
+#: The four damping regimes, as :func:`regime` names them.
 Regime = Literal["undamped", "underdamped", "critically damped", "overdamped"]
 
 _TWO_PI = 2.0 * np.pi

@@ -38,6 +38,8 @@ __all__ = [
     "simulate",
     "suggest_sampling_time",
     "BLOCK_LENGTH",
+    "BLAS_THREADS",
+    "MODAL_MIN_DOF",
 ]
 
 #: Steps per block of the lifted recursion in :func:`simulate`: the sequential part shrinks
@@ -120,7 +122,7 @@ def zoh(system, sampling_time):
     * ``FirstOrderSystem``: :math:`\Phi = e^{-aT}`, :math:`\Gamma = b\,h_S(T)`.
     * Otherwise: the exponential of the augmented matrix,
       :math:`\exp([[\mathbf A, \mathbf B], [\mathbf 0, \mathbf 0]]T) =
-      [[\boldsymbol\Phi, \boldsymbol\Gamma], [\mathbf 0, \mathbf 1]]` (``scipy.linalg.expm``).
+      [[\boldsymbol\Phi, \boldsymbol\Gamma], [\mathbf 0, \mathbf 1]]` (:func:`scipy.linalg.expm`).
 
     Examples
     --------
@@ -227,7 +229,7 @@ class C2DComparison(Result):
 
 
 def compare_c2d(system, sampling_time) -> C2DComparison:
-    """Compare :func:`zoh` with ``control.sample_system`` and ``scipy.signal.cont2discrete``.
+    """Compare :func:`zoh` with :func:`control.sample_system` and ``scipy.signal.cont2discrete``.
 
     Parameters
     ----------

@@ -30,8 +30,11 @@ __all__ = [
     "fit_frf",
     "FRFFit",
     "FRFKind",
+    "START_SAMPLES",
 ]
 
+#: What an FRF relates: displacement (receptance), velocity (mobility) or acceleration
+#: (accelerance) per unit force.
 FRFKind = Literal["receptance", "mobility", "accelerance"]
 
 _TWO_PI = 2.0 * np.pi
@@ -495,8 +498,8 @@ def _decrement_between_peaks(ext: _Extremes, cycles: int):
     return delta, math.nan, f"peaks {cycles} cycles apart (Eq. 2.29)"
 
 
-# Records longer than twice this many samples get their starting values from two
-# sub-records of this length (see fit_free_decay's Notes), so that the cost grows linearly.
+#: Records longer than twice this many samples get their starting values from two
+#: sub-records of this length (see :func:`fit_free_decay`), so that the cost grows linearly.
 START_SAMPLES = 20_000
 
 

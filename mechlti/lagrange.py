@@ -834,9 +834,10 @@ class LagrangeModel:
             One dof: grid points of the bracketing search (default 4001); n dof: starts
             per coordinate of the multistart Newton search (default 9) [-]
         method : {"auto", "symbolic", "numeric"}, optional
-            ``"symbolic"``: ``sympy.solve``, which returns the principal solutions of
-            periodic equations, not their repetitions; ``"numeric"``: a search of the
-            interval; ``"auto"``: symbolic when symbols are left free, numeric otherwise
+            ``"symbolic"``: :func:`sympy.solve <sympy.solvers.solvers.solve>`, which
+            returns the principal solutions of periodic equations, not their
+            repetitions; ``"numeric"``: a search of the interval; ``"auto"``: symbolic
+            when symbols are left free, numeric otherwise
 
         Returns
         -------
@@ -849,9 +850,9 @@ class LagrangeModel:
               the points split the interval into pieces on which f is monotonic unless
               f, f', f'' and f''' all have two roots in one grid cell; every sign change
               of f is refined by Brent's method, and the roots of f' and the ends where
-              |f| is below 1e-13 of its largest value are roots of even multiplicity or
+              abs(f) is below 1e-13 of its largest value are roots of even multiplicity or
               end roots;
-            * n dof, numeric: Newton's method (``scipy.optimize.root``) from a grid of
+            * n dof, numeric: Newton's method (:func:`scipy.optimize.root`) from a grid of
               ``samples**n`` starts in the search box, roots outside the box dropped; a
               root whose basin contains no start can be missed.
 
@@ -1013,7 +1014,7 @@ class LagrangeModel:
 
         It is when every static equation vanishes to 1e-6 of the sum of its terms'
         magnitudes, or when the Newton step K^+ f that would reach a root is below 1e-9 of
-        max(1, |q|) (which accepts the rounding of sin(pi) and the like).
+        max(1, abs(q)) (which accepts the rounding of sin(pi) and the like).
         """
         vals, scales = residual
         rel = np.divide(vals, scales, out=np.zeros_like(vals), where=scales > 0)
@@ -1175,7 +1176,7 @@ class LagrangeModel:
         check : bool, optional
             Check that the point is an equilibrium: the static equations must vanish to
             1e-6 of the sum of their terms' magnitudes, or the Newton step to a root be
-            below 1e-9 of max(1, |q|) [-]
+            below 1e-9 of max(1, abs(q)) [-]
 
         Returns
         -------

@@ -1,7 +1,7 @@
 r"""Modal analysis of n-dof systems: normal and complex modes, damping models, FRF matrices.
 
 The undamped modes solve the symmetric generalized eigenproblem
-:math:`\mathbf K\boldsymbol\phi = \omega^2\mathbf M\boldsymbol\phi` (``scipy.linalg.eigh`` on
+:math:`\mathbf K\boldsymbol\phi = \omega^2\mathbf M\boldsymbol\phi` (:func:`scipy.linalg.eigh` on
 the pair: M is factored, never inverted), mass-normalised so that
 :math:`\boldsymbol\Phi^T\mathbf M\boldsymbol\Phi = \mathbf 1` and
 :math:`\boldsymbol\Phi^T\mathbf K\boldsymbol\Phi = \mathrm{diag}(\omega^2)`. A damping matrix
@@ -44,15 +44,20 @@ __all__ = [
     "modal_harmonic_response",
     "FRFKind",
     "Normalization",
+    "CLASSICAL_TOLERANCE",
 ]
 
+#: What an FRF relates: displacement (receptance), velocity (mobility) or acceleration
+#: (accelerance) per unit force.
 FRFKind = Literal["receptance", "mobility", "accelerance"]
+#: How mode shapes are scaled: unit modal mass, unit largest entry, or unit norm.
 Normalization = Literal["mass", "max", "unit"]
 
 _KIND_POWER = {"receptance": 0, "mobility": 1, "accelerance": 2}
 # |omega^2| below this many rounding units of the largest |omega^2| is a rigid-body mode
 _RIGID_ULPS = 64
-# off-diagonal Phi^T C Phi up to this fraction of the diagonal counts as classical damping
+#: Off-diagonal entries of Φᵀ C Φ up to this fraction of the diagonal count as classical
+#: damping (``NormalModes.classically_damped``).
 CLASSICAL_TOLERANCE = 1e-9
 
 
@@ -318,7 +323,7 @@ class ComplexModes(Result):
     natural_frequencies : numpy.ndarray
         :math:`|\lambda_r|` [rad/s]
     damping_ratios : numpy.ndarray
-        :math:`-\mathrm{Re}\,\lambda_r/|\lambda_r|`, as ``control.damp``; ``nan`` for a zero
+        :math:`-\mathrm{Re}\,\lambda_r/|\lambda_r|`, as :func:`control.damp`; ``nan`` for a zero
         eigenvalue (a rigid-body mode), where it is undefined [-]
     damped_frequencies : numpy.ndarray
         :math:`|\mathrm{Im}\,\lambda_r|` [rad/s]

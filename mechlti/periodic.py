@@ -28,6 +28,7 @@ __all__ = [
     "periodic_response",
     "transmitted_force",
     "Convention",
+    "MAX_QUADRATURE_HARMONICS",
 ]
 
 Convention = Literal["dft", "book"]

@@ -959,7 +959,7 @@ def step_metrics(natural_frequency, damping_ratio, *, settling_band: float = 0.0
     :math:`M_p = e^{-\zeta\pi/\sqrt{1-\zeta^2}}`); rise and settling times are roots of the
     closed-form step response (Eq. 2.79 and its limits) found by bracketing and Brent's
     method, so they are exact to rounding. The definitions match
-    ``control.step_info`` (10-90 % rise time, 2 % settling band by default).
+    :func:`control.step_info` (10-90 % rise time, 2 % settling band by default).
 
     Examples
     --------

@@ -11,7 +11,7 @@ samples, drives single-dof oscillators; the exact response at the samples is a
 second-order recursion (the ramp-invariant filter, as in Smallwood's method and ISO
 18431-4), whose coefficients here come from the book's unit step, ramp and impulse
 responses at one sampling interval (the first-order-hold recursion of
-:func:`mechlti.sdof.zero_state_response`), run by ``scipy.signal.lfilter``. The residual
+:func:`mechlti.sdof.zero_state_response`), run by :func:`scipy.signal.lfilter`. The residual
 spectrum is exact: after the record the oscillator rings freely from its final state,
 and the largest magnitude of a free decay is found in closed form.
 
@@ -57,6 +57,7 @@ __all__ = [
     "Output",
 ]
 
+#: The response a shock spectrum reports.
 Output = Literal["displacement", "velocity", "acceleration", "pseudo_velocity"]
 _OUTPUTS = ("displacement", "velocity", "acceleration", "pseudo_velocity")
 _TWO_PI = 2.0 * math.pi
@@ -205,7 +206,7 @@ class Pulse:
             During the pulse: the largest sample of the closed form on a grid of at least
             64 points per natural period and per pulse, refined by a bounded scalar search;
             after it: the exact largest magnitude of the free decay from the state at the
-            pulse's end (:func:`_free_peak`) [m, m/s or m/s²]
+            pulse's end [m, m/s or m/s²]
         """
         from scipy import optimize
 
@@ -359,9 +360,9 @@ class ShockSpectrum(Result):
     frequencies : numpy.ndarray
         Natural frequencies of the oscillators [Hz]
     primary : numpy.ndarray
-        Largest |response| during the record [unit of the output]
+        Largest absolute response during the record [unit of the output]
     residual : numpy.ndarray
-        Largest |response| after it, the oscillator ringing freely from its final state
+        Largest absolute response after it, the oscillator ringing freely from its final state
         (exact, not sampled) [unit of the output]
     maximax : numpy.ndarray
         The larger of the two [unit of the output]
@@ -731,7 +732,7 @@ def random_response(system, spec: PSDSpec, *, output: Output = "acceleration",
     Notes
     -----
     The response PSD is :math:`|H(2\pi f)|^2S(f)`; its moments
-    :math:`m_k = \int f^k|H|^2S\,df` are integrated by ``scipy.integrate.quad`` on each
+    :math:`m_k = \int f^k|H|^2S\,df` are integrated by :func:`scipy.integrate.quad` on each
     segment of the specification, with the natural frequencies as break points
     (relative tolerance 1e-12).
     """

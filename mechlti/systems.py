@@ -31,8 +31,9 @@ from ._result import Result
 from .damping import Regime
 
 __all__ = ["SecondOrderSystem", "FirstOrderSystem", "MultiDofSystem", "SystemSummary",
-           "ForceStepMetrics", "Output", "Regime"]
+           "ForceStepMetrics", "Output", "Regime", "second_order_state_matrices"]
 
+#: The outputs a state-space model can have, one per coordinate each.
 Output = Literal["displacement", "velocity", "acceleration"]
 
 _SUFFIX = {"displacement": "", "velocity": "_dot", "acceleration": "_ddot"}

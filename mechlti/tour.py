@@ -244,7 +244,7 @@ def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
     The tour prints, in order: the landing-gear design study of Example 2.3.2 beside the
     book's numbers; the closed-form response against python-control's simulation of the
     same ``StateSpace``; an accelerometer and an isolator designed to a specification
-    (Section 2.7.7); and the book's zero-order hold against ``control.sample_system`` and
+    (Section 2.7.7); and the book's zero-order hold against :func:`control.sample_system` and
     ``scipy.signal.cont2discrete``. It writes the landing gear's figures, the unit-response
     families of Figs. 2.22, 2.31 and 2.32, the magnification families of Figs. 2.38, 2.40,
     2.43 and 2.45, and the two designs.

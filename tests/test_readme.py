@@ -40,7 +40,8 @@ def test_docs_python_blocks_run():
     for path in sorted(glob.glob(os.path.join(REPO, "docs", "*.md"))):
         with open(path, encoding="utf-8") as fh:
             blocks = re.findall(r"```python\n(.*?)```", fh.read(), flags=re.S)
+        namespace = {}  # the blocks of one page build on each other
         for block in blocks:
-            exec(compile(block, os.path.basename(path), "exec"), {})
+            exec(compile(block, os.path.basename(path), "exec"), namespace)
             ran += 1
     assert ran >= 1
