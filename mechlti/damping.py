@@ -141,7 +141,7 @@ def damping_ratio_from_decrement(decrement, *, approximate: bool = False):
 
     References
     ----------
-    Angeles (2011), Eqs. 2.27 to 2.29; Examples 2.3.2 and 2.4.2.
+    Angeles (2011), Eqs. 2.27 to 2.29; Ex. 2.3.2 and 2.4.2.
 
     Examples
     --------

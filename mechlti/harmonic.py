@@ -544,19 +544,19 @@ def bump_response(natural_frequency, damping_ratio, t, wavelength, speed, height
     otherwise, :math:`\omega = 2\pi v/\lambda`, :math:`T = \lambda/v`, written as two
     unilateral sines :math:`b = B[(\sin\omega t)u(t) + \sin\omega(t - T/2)u(t - T/2)]`. The
     suspension obeys :math:`\ddot z + 2\zeta\omega_n\dot z + \omega_n^2 z = 2\zeta\omega_n\dot b
-    + \omega_n^2 b`, so by superposition (Examples 2.7.1, 2.7.2)
+    + \omega_n^2 b`, so by superposition (Ex. 2.7.1, 2.7.2)
     :math:`z = \omega_n^2B[x_S(t) + x_S(t - T/2)] + 2\zeta\omega_n\omega B[x_C(t) + x_C(t - T/2)]`
     with :math:`x_S, x_C` from :func:`sine_response` and :func:`cosine_response`, which
     are exact through the undamped resonance :math:`r = 1` (Fig. 2.49).
 
-    The book's text (Example 2.7.1, Section 2.7.8) writes :math:`\omega = 2\pi r/\lambda`
+    The book's text (Ex. 2.7.1, Section 2.7.8) writes :math:`\omega = 2\pi r/\lambda`
     with r the wheel radius, and says the bump ends at :math:`t = \lambda/v`; the correct
     forms are
     :math:`\omega = 2\pi v/\lambda` and :math:`t = \lambda/(2v)`.
 
     References
     ----------
-    Angeles (2011), Section 2.7.8, Examples 2.7.1 and 2.7.2.
+    Angeles (2011), Section 2.7.8, Ex. 2.7.1 and 2.7.2.
 
     Examples
     --------

@@ -334,7 +334,7 @@ def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
 
     References
     ----------
-    Angeles (2011), Eqs. 2.26 to 2.29; Examples 2.3.2 and 2.4.2.
+    Angeles (2011), Eqs. 2.26 to 2.29; Ex. 2.3.2 and 2.4.2.
 
     Examples
     --------

@@ -494,10 +494,10 @@ def transmitted_force(system, f, period=None, t=0.0, harmonics=None) -> Periodic
     -----
     Each harmonic of the force is passed with the transmissibility :math:`\mu_F(r_k, \zeta)`
     and phase :math:`\psi_k` (Eqs. 2.166, 2.167), as in the compressor foundation of
-    Example 2.8.6, where the force is :math:`-m\ddot s` of the reciprocating mass.
+    Ex. 2.8.6, where the force is :math:`-m\ddot s` of the reciprocating mass.
 
     References
     ----------
-    Angeles (2011), Section 2.7.7.1 and Example 2.8.6.
+    Angeles (2011), Section 2.7.7.1 and Ex. 2.8.6.
     """
     return _periodic(system, f, period, t, harmonics, "force")

@@ -599,7 +599,7 @@ def pulse_response(natural_frequency, damping_ratio, t, duration, height=1.0):
 
     References
     ----------
-    Angeles (2011), Eq. 2.84 and Example 2.5.1 (flexible thruster testbed).
+    Angeles (2011), Eq. 2.84 and Ex. 2.5.1 (flexible thruster testbed).
 
     Examples
     --------
@@ -654,7 +654,7 @@ def shifted_steps_response(natural_frequency, damping_ratio, t, step_times, step
 
     References
     ----------
-    Angeles (2011), Section 2.5.4, Eq. 2.84 and Example 2.5.1.
+    Angeles (2011), Section 2.5.4, Eq. 2.84 and Ex. 2.5.1.
 
     Examples
     --------

@@ -1,6 +1,6 @@
 """The tour: a worked design study from the book, printed, with its figures.
 
-The study is Angeles' landing-gear design (Example 2.3.2): identify the equivalent
+The study is Angeles' landing-gear design (Ex. 2.3.2): identify the equivalent
 stiffness and damping of a landing gear from a damped frequency of 1 Hz and a second
 peak 5 % of the first, then find the peak force on the ground at touchdown. The
 closed forms of :mod:`mechlti.sdof` are checked against python-control on the way.
@@ -162,7 +162,7 @@ def _save(fig, folder, name, save_figure) -> str:
 def _landing_gear_section(study: LandingGearStudy, echo) -> None:
     """Part 1: the landing-gear numbers beside the book's."""
     s = study.system
-    echo("mechlti tour: landing-gear design (Angeles, Example 2.3.2)")
+    echo("mechlti tour: landing-gear design (Angeles, Ex. 2.3.2)")
     echo("")
     echo("Specification: weight 1000 kN, bounce at 1 Hz (damped), second peak 5 % of the first,")
     echo("touchdown at 10 m/s with the spring unloaded.")
@@ -241,7 +241,7 @@ def _zoh_section(study: LandingGearStudy, echo) -> None:
 def run_tour(output_dir="mechlti-tour", *, echo=print) -> list[str]:
     """Print a tour of mechlti and write its figures into ``output_dir``.
 
-    The tour prints, in order: the landing-gear design study of Example 2.3.2 beside the
+    The tour prints, in order: the landing-gear design study of Ex. 2.3.2 beside the
     book's numbers; the closed-form response against python-control's simulation of the
     same ``StateSpace``; an accelerometer and an isolator designed to a specification
     (Section 2.7.7); and the book's zero-order hold against :func:`control.sample_system` and

@@ -106,7 +106,7 @@ def test_plot_into_missing_folder_leaves_nothing(tmp_path):
 def test_tour_prints_study_and_writes_figures(tmp_path):
     r = run("tour", "--output-dir", "figs", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    assert "landing-gear design (Angeles, Example 2.3.2)" in r.stdout
+    assert "landing-gear design (Angeles, Ex. 2.3.2)" in r.stdout
     assert "6636" in r.stdout  # the peak ground force in kN
     files = sorted(os.listdir(tmp_path / "figs"))
     assert files == sorted(["landing_gear_touchdown.png", "landing_gear_responses.png",

@@ -2,7 +2,7 @@
 Zero-order hold of the landing gear, against python-control
 ===========================================================
 
-The landing gear of Example 2.3.2 (ζ = 0.43, ωn = 6.96 rad/s) sampled with a zero-order
+The landing gear of Ex. 2.3.2 (ζ = 0.43, ωn = 6.96 rad/s) sampled with a zero-order
 hold (Section 2.6): the transition matrix Φ = e^(AT) and the input matrix Γ from the
 closed forms of Eqs. 2.22 to 2.25, against ``control.c2d(sys, T, "zoh")`` over sampling
 times from 1 ms to one damped period. Then :func:`mechlti.discrete.simulate` runs the

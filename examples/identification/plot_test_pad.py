@@ -1,5 +1,5 @@
 """
-Damping of a test pad identified from an impulse test (Angeles, Example 2.4.2)
+Damping of a test pad identified from an impulse test (Angeles, Ex. 2.4.2)
 ==============================================================================
 
 A ball dropped from 1 m bounces elastically off a pad of 100 times its mass. The pad's

@@ -6,7 +6,8 @@ The test is 0.04 g²/Hz from 80 to 350 Hz with +3 and -3 dB/octave ramps from 20
 to 2000 Hz (6.06 g rms). The accelerometer of ``design_accelerometer`` (ζ = 0.6336) is
 checked against a 10 µm stroke: its seismic mass's rms travel, and the expected peak over
 a one-minute test (Davenport's peak factor). The figure shows the specification, the
-response PSD of the relative displacement, and its cumulative rms.
+response PSD of the relative displacement, and its cumulative rms. A design study beyond
+the book's examples: the accelerometer of Section 2.7.7.3 under a random environment.
 """
 
 import sys

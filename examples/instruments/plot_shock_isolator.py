@@ -6,7 +6,8 @@ The box (20 kg) may see at most 10 g. ``design_isolator_for`` finds the stiffest
 (10 % damping) whose exact peak transmitted acceleration is 10 g; the figure shows the
 base pulse, the box's absolute acceleration and the mount's travel, from the closed-form
 pulse response (Section 2.5: the half-sine as two shifted unilateral sines), and the
-shock response spectrum of the pulse with the design's natural frequency marked.
+shock response spectrum of the pulse with the design's natural frequency marked. A design
+study beyond the book's examples, on its isolator of Section 2.7.7.1.
 """
 
 import sys

@@ -8,7 +8,9 @@ base and free at the roof: a fixed-free chain, whose natural frequencies are
 first and third modes. The base excitation acts through the influence vector of ones: the
 effective modal masses say how much of the building each mode shakes, and they add up to
 the total mass. The figure shows the mode shapes and the roof's accelerance to a force at
-each floor, from the modal sum (equal to the direct solve of K - w^2 M + i w C).
+each floor, from the modal sum (equal to the direct solve of K - w^2 M + i w C). A study
+beyond the book's single-dof examples: the n-dof form of its state equations (end of
+Section 2.6), solved by modes.
 """
 
 import sys

@@ -1,5 +1,5 @@
 """
-Force a reciprocating compressor passes to its foundation (Examples 2.8.5 and 2.8.6)
+Force a reciprocating compressor passes to its foundation (Ex. 2.8.5 and 2.8.6)
 ====================================================================================
 
 The slider displacement s(theta) = a cos(theta) + b sqrt(1 - rho^2 sin^2(theta)) is

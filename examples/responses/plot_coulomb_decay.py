@@ -4,8 +4,8 @@ Free vibration with Coulomb friction: a linear decay to a stop (Section 2.9)
 
 Between stops the mass is an undamped oscillator about +-mu N / k; each half cycle loses
 2 mu N / k of amplitude, and the motion ends at the first stop inside the stick band
--mu N / k <= x <= mu N / k. Compared with the exponential decay of the viscous damper that dissipates
-as much energy in the first cycle.
+-mu N / k <= x <= mu N / k. Compared with the exponential decay of the viscous damper
+that dissipates as much energy in the first cycle.
 """
 
 import sys

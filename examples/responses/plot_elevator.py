@@ -1,5 +1,5 @@
 """
-Elevator cable arrested suddenly: the undamped mass-spring (Angeles, Example 2.3.1)
+Elevator cable arrested suddenly: the undamped mass-spring (Angeles, Ex. 2.3.1)
 ===================================================================================
 
 A cab of 14,000 N (the weight the book's solution uses; its statement adds up to

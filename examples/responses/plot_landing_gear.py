@@ -1,5 +1,5 @@
 """
-Landing-gear design from a bounce specification (Angeles, Example 2.3.2)
+Landing-gear design from a bounce specification (Angeles, Ex. 2.3.2)
 ========================================================================
 
 A 1000 kN aircraft should bounce at 1 Hz (damped) with the second peak 5 % of the

@@ -1,5 +1,5 @@
 """
-A vehicle crossing a half-sine bump (Section 2.7.8, Examples 2.7.1 and 2.7.2)
+A vehicle crossing a half-sine bump (Section 2.7.8, Ex. 2.7.1 and 2.7.2)
 =============================================================================
 
 The bump is the sum of two unilateral sines, the second delayed by half a period, so the
