@@ -19,6 +19,7 @@ MODULES = [
     ("mechlti.modal", "normal and complex modes, modal damping, FRF matrices"),
     ("mechlti.shock", "shock pulses, shock response spectra, random vibration"),
     ("mechlti.instruments", "accelerometer, seismograph, velocity meter, isolator design"),
+    ("mechlti.frf", "FRFs (H1, H2, Hv) and coherence estimated from time records"),
     ("mechlti.identify", "damping identification from free decays and FRFs"),
     ("mechlti.records", "reading CSV and UFF records"),
     ("mechlti.lagrange", "linear models from Lagrange's equations (Chapter 1; imports sympy)"),

@@ -27,6 +27,9 @@ modal
     superposition.
 discrete
     Zero-order-hold discretisation from the closed forms, and fast simulation.
+frf
+    Frequency-response functions (H1, H2, Hv) and coherence estimated from force and
+    response records.
 identify
     Damping identification from records: logarithmic decrement, free-decay fit,
     half-power points and FRF fit.
@@ -52,6 +55,7 @@ from . import (
     discrete,
     elements,
     first_order,
+    frf,
     harmonic,
     identify,
     instruments,
@@ -98,6 +102,7 @@ __all__ = [
     "instruments",
     "periodic",
     "coulomb",
+    "frf",
     "identify",
     "records",
     "shock",

@@ -18,7 +18,7 @@ LAYERS = [
     {"harmonic", "first_order", "modal"},
     {"systems"},
     {"instruments", "periodic", "coulomb", "discrete", "lagrange", "models", "shock"},
-    {"identify", "records"},
+    {"frf", "identify", "records"},
     {"plotting"},
     {"tour", "cli", "__main__", "__init__"},
 ]

@@ -108,7 +108,8 @@ NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system"
            "cycles", "hz", "columns", "what", "time", "signal", "record", "real", "imag",
            "magnitude", "frf", "elements", "equilibrium", "parameters", "inputs", "search",
            "samples", "method", "normalization", "residual", "modes", "input_index",
-           "coordinates", "entries", "excitation", "environment", "specs"}
+           "coordinates", "entries", "excitation", "environment", "specs", "estimator",
+           "window"}
 
 
 def _params(func):
