@@ -494,6 +494,48 @@ def case_srs(mode: str) -> list[Comparison]:
 
 
 @case
+def case_frf_estimate(mode: str) -> list[Comparison]:
+    """H1 and coherence of a 16-channel record (one force, fifteen responses), against a
+    loop of scipy.signal.csd and welch over the responses."""
+    from scipy import signal
+
+    from mechlti import frf
+
+    n = {"full": 10**6, "quick": 2 * 10**5, "smoke": 20_000}[mode]
+    L, fs = 4096, 2048.0
+    rng = np.random.default_rng(5)
+    force = rng.standard_normal(n)
+    # fifteen responses: the force through first-order filters of different corners, plus noise
+    responses = np.empty((15, n))
+    for j in range(15):
+        b, a = signal.butter(2, 20.0 + 40.0 * j, fs=fs)
+        responses[j] = signal.lfilter(b, a, force) + 0.01 * rng.standard_normal(n)
+    t = np.arange(n) / fs
+
+    def loop():
+        _, pxx = signal.welch(force, fs=fs, nperseg=L)
+        h, coh = [], []
+        for y in responses:
+            _, pxy = signal.csd(force, y, fs=fs, nperseg=L)
+            _, pyy = signal.welch(y, fs=fs, nperseg=L)
+            h.append(pxy / pxx)
+            coh.append(np.abs(pxy) ** 2 / (pxx * pyy))
+        return np.array(h).T, np.array(coh).T
+
+    tm = interleaved({"mechlti": lambda: frf.estimate_frf(t, force, responses, segment=L),
+                      "csd": loop}, _rounds(mode, 5, 3))
+    ours = frf.estimate_frf(t, force, responses, segment=L)
+    h, coh = loop()
+    diff = max(float(np.max(np.abs(ours.frf[:, :, 0] - h)) / np.max(np.abs(h))),
+               float(np.max(np.abs(ours.coherence - coh))))
+    return [Comparison("frf_estimate_csd", tm["mechlti"], tm["csd"],
+                       "scipy.signal.csd and welch per response channel", diff, 3.0,
+                       [f"1 force + 15 responses, {n:,} samples, {L}-sample Hann segments at "
+                        "50 % overlap; max|diff| relative to the largest |H1| (and absolute "
+                        "in the coherence)"])]
+
+
+@case
 def case_random_rms(mode: str) -> list[Comparison]:
     """rms response of an n-dof chain to a PSD specification: quadrature against the FRF
     against a trapezoid of |H|^2 S on a fine grid."""

@@ -118,6 +118,18 @@ class FRFEstimate(Result):
         return _v.finish(z - self.added_decay_rate / wn, wn, z)
 
 
+def _segment_means(a, L, step, nseg):
+    """Means of the nseg segments of L samples, step apart, of each row of a: from sums of
+    blocks of ``step`` samples when L is a multiple of step (one pass), else directly."""
+    if L % step == 0:
+        k = L // step
+        blocks = a[:, :(nseg - 1 + k) * step].reshape(a.shape[0], -1, step).sum(axis=-1)
+        sums = sum(blocks[:, j:j + nseg] for j in range(k))
+        return sums / L
+    view = np.lib.stride_tricks.sliding_window_view(a, L, axis=-1)[:, ::step][:, :nseg]
+    return view.mean(axis=-1)
+
+
 def _channels(value, name: str) -> np.ndarray:
     """A record as a (channels, samples) float array."""
     a = _v.real(value, name)
@@ -257,20 +269,32 @@ def estimate_frf(t, force, response, *, estimator: Estimator = "H1", window: str
     Gxx = np.zeros((F, m, m), complex)  # Gxx[f, i, j] = sum over segments of conj(X_i) X_j
     Gyx = np.zeros((F, p, m), complex)  # Gyx[f, q, i] = sum of conj(X_i) Y_q: csd(x_i, y_q)
     Gyy = np.zeros((F, p))
-    starts = np.arange(nseg) * step
-    offsets = np.arange(L)
+    # segments as strided views of the records (no copy); the Hann segments' constant
+    # detrend enters after the FFT: rfft(w (s - mean)) = rfft(w s) - mean rfft(w)
+    seg_x = np.lib.stride_tricks.sliding_window_view(x, L, axis=-1)[:, ::step][:, :nseg]
+    seg_y = np.lib.stride_tricks.sliding_window_view(y, L, axis=-1)[:, ::step][:, :nseg]
+    if window == "hann":
+        means = [_segment_means(a, L, step, nseg) for a in (x, y)]  # (channels, segments)
+        W = fft.rfft(w)
+        bins = np.flatnonzero(np.abs(W) > 1e-12 * np.abs(W[0]))  # bins 0 and 1 for Hann
+        W = W[bins]
     for c in range(0, nseg, _CHUNK):
-        idx = starts[c:c + _CHUNK, None] + offsets  # (segments, L)
-        xs, ys = x[:, idx], y[:, idx]  # (channels, segments, L)
-        if window == "hann":
-            xs = xs - xs.mean(axis=-1, keepdims=True)
-            ys = ys - ys.mean(axis=-1, keepdims=True)
-        X = fft.rfft(xs * wx[:, None, :], axis=-1)  # (m, segments, F)
-        Y = fft.rfft(ys * wy[:, None, :], axis=-1)
-        Xc = X.conj()
-        Gxx += np.einsum("isf,jsf->fij", Xc, X)
-        Gyx += np.einsum("qsf,isf->fqi", Y, Xc)
-        Gyy += (Y.real**2 + Y.imag**2).sum(axis=1).T
+        part = slice(c, min(c + _CHUNK, nseg))
+        X = fft.rfft(seg_x[:, part] * wx[:, None, :], axis=-1, overwrite_x=True)
+        Y = fft.rfft(seg_y[:, part] * wy[:, None, :], axis=-1, overwrite_x=True)
+        if window == "hann":  # the detrend, on the few bins where the window's spectrum lives
+            X[..., bins] -= means[0][:, part, None] * W
+            Y[..., bins] -= means[1][:, part, None] * W
+        if m == 1:
+            Xf = X[0].view(float)
+            Gxx[:, 0, 0] += np.einsum("sk,sk->k", Xf, Xf).reshape(F, 2).sum(axis=-1)
+            Gyx[:, :, 0] += np.einsum("qsf,sf->fq", Y, X[0].conj())
+        else:
+            Xc = X.conj()
+            Gxx += np.einsum("isf,jsf->fij", Xc, X)
+            Gyx += np.einsum("qsf,isf->fqi", Y, Xc)
+        Yf = Y.view(float)  # |Y|^2 summed over segments, from the real and imaginary parts
+        Gyy += np.einsum("qsk,qsk->qk", Yf, Yf).reshape(p, F, 2).sum(axis=-1).T
     freq = 2 * np.pi * np.arange(F) / (L * h)
     with np.errstate(divide="ignore", invalid="ignore"):
         if m == 1:
