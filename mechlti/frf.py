@@ -214,7 +214,7 @@ def estimate_frf(t, force, response, *, estimator: Estimator = "H1", window: str
     tt = _v.real(t, "t")
     if tt.ndim != 1 or tt.size < 16:
         raise ValueError(f"t must be 1-D with at least 16 samples; got shape {tt.shape}")
-    h = _v.uniform_step(tt, "the spectra need a constant sampling rate", 1e-6)
+    h = _v.uniform_step(tt, "the spectra need a constant sampling rate", 1e-3)
     x, y = _channels(force, "force"), _channels(response, "response")
     N = tt.size
     for a, name in ((x, "force"), (y, "response")):

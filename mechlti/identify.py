@@ -29,6 +29,10 @@ __all__ = [
     "HalfPowerResult",
     "fit_frf",
     "FRFFit",
+    "fit_modes",
+    "ModalFit",
+    "stabilisation_diagram",
+    "StabilisationDiagram",
     "FRFKind",
     "START_SAMPLES",
 ]
@@ -393,9 +397,31 @@ class _Extremes(NamedTuple):
     period: float
 
 
+def _signal_head(x) -> int:
+    """How many leading samples of a decay stand above its noise: up to the last block (of
+    N/64 samples, at least 16) whose rms about its mean exceeds four times the quietest
+    block's. A lightly damped record that runs on long after its decay is mostly noise,
+    and a period estimated over all of it follows the noise."""
+    b = max(16, x.size // 64)
+    nb = x.size // b
+    if nb < 4:
+        return x.size
+    blocks = x[:nb * b].reshape(nb, b)
+    rms = blocks.std(axis=1)
+    floor = float(rms.min())
+    loud = np.flatnonzero(rms > 4.0 * floor)
+    if loud.size == 0:
+        return x.size
+    return int(min(x.size, (loud[-1] + 1) * b))
+
+
 def _decay_period(t, x):
-    """Step 1: the damped period, the offset and the noise level, by Prony's method."""
-    pr = _prony(t, x)
+    """Step 1: the damped period, the offset and the noise level, by Prony's method over
+    the part of the record that stands above the noise."""
+    head = _signal_head(x)
+    pr = _prony(t[:head], x[:head]) if head >= 24 else None
+    if pr is None or not np.any(np.abs(pr[0].imag) > 0):
+        pr = _prony(t, x)
     if pr is None:
         raise ValueError("no oscillation found in the record" + _USE_THE_FIT)
     lam, offset, noise = pr
@@ -1005,6 +1031,423 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
     quality = _flag("fit_frf", doubts)
     return FRFFit(natural_frequency=wn, damping_ratio=zeta, modal_constant=A, kind=kind,
                   relative_residual=rel, r_squared=r2, samples=int(w.size), quality=quality)
+
+
+# ----------------------------------------------------------------------------------------
+# several modes at once: LSCF poles, a stabilisation diagram, LSFD residues
+# ----------------------------------------------------------------------------------------
+
+# a pole is stable in frequency (damping) when the previous order has one within these
+# relative distances
+_STABLE_FREQUENCY, _STABLE_DAMPING = 0.01, 0.05
+# a mode must appear at this many model orders to be taken as physical
+_MIN_PERSISTENCE = 3
+
+
+@dataclass(frozen=True, eq=False)
+class StabilisationDiagram(Result):
+    """The poles of the LSCF model of an FRF, order by order.
+
+    Attributes
+    ----------
+    orders : numpy.ndarray
+        Model order (number of poles of the denominator) of each pole [-]
+    natural_frequencies : numpy.ndarray
+        :math:`|\\lambda|` of each pole [rad/s]
+    damping_ratios : numpy.ndarray
+        :math:`-\\mathrm{Re}\\,\\lambda/|\\lambda|` of each pole [-]
+    stable_frequency : numpy.ndarray
+        The previous order has a pole within 1 % in frequency.
+    stable_damping : numpy.ndarray
+        ... and that pole's damping ratio is within 5 %.
+    low, high : float
+        The band [rad/s]
+    """
+
+    orders: np.ndarray
+    natural_frequencies: np.ndarray
+    damping_ratios: np.ndarray
+    stable_frequency: np.ndarray
+    stable_damping: np.ndarray
+    low: float
+    high: float
+
+    _units = {"low": "rad/s", "high": "rad/s"}
+    _hidden = ("orders", "natural_frequencies", "damping_ratios", "stable_frequency",
+               "stable_damping")
+
+    @property
+    def stable(self) -> np.ndarray:
+        """Poles stable in both frequency and damping."""
+        return self.stable_frequency & self.stable_damping
+
+
+@dataclass(frozen=True, eq=False)
+class ModalFit(Result):
+    """Modes fitted to one or several FRFs of one input (a column of the FRF matrix).
+
+    Attributes
+    ----------
+    natural_frequencies : numpy.ndarray
+        ωn of each mode, ascending [rad/s]
+    damping_ratios : numpy.ndarray
+        ζ of each mode (the exponential window's share taken off when it was given) [-]
+    modal_constants : numpy.ndarray
+        (p, N): A of :math:`A/(\\omega_n^2 - \\omega^2 + 2j\\zeta\\omega_n\\omega)` per response
+        and mode, the form of :class:`FRFFit` (real for classical damping; φ_o φ_ref for a
+        mass-normalised mode) [1/kg]
+    residues : numpy.ndarray
+        (p, N): R of :math:`R/(j\\omega - \\lambda) + \\bar R/(j\\omega - \\bar\\lambda)`,
+        :math:`A = 2j\\omega_d R` [1/(kg s)]
+    shapes : numpy.ndarray
+        (p, N): the modal constants of each mode scaled to a largest entry of 1 (the mode
+        shape seen from the reference) [-]
+    lower_residuals, upper_residuals : numpy.ndarray
+        (p,): the terms :math:`-L/\\omega^2 + U` that stand for modes below and above the
+        band, in the receptance [m/N s², m/N]
+    persistence : numpy.ndarray
+        Number of model orders at which each mode appeared in the stabilisation diagram [-]
+    kind : str
+        "receptance", "mobility" or "accelerance".
+    order : int
+        Highest LSCF model order used [-]
+    relative_residual : float
+        :math:`\\|H - \\hat H\\|/\\|H\\|` over the band [-]
+    quality : str
+        "ok", or why the fit is doubtful.
+    """
+
+    natural_frequencies: np.ndarray
+    damping_ratios: np.ndarray
+    modal_constants: np.ndarray
+    residues: np.ndarray
+    shapes: np.ndarray
+    lower_residuals: np.ndarray
+    upper_residuals: np.ndarray
+    persistence: np.ndarray
+    kind: str
+    order: int
+    relative_residual: float
+    quality: str = "ok"
+
+    _units = {"natural_frequencies": "rad/s"}
+    _columns = ("natural_frequencies", "damping_ratios", "persistence")
+    _hidden = ("modal_constants", "residues", "shapes", "lower_residuals", "upper_residuals")
+
+    def model(self, frequency) -> np.ndarray:
+        """The fitted FRFs at angular frequencies, shape (F, p) [unit of the FRF]
+
+        Parameters
+        ----------
+        frequency : array_like
+            Angular frequency, > 0 [rad/s]
+        """
+        w = np.asarray(frequency, dtype=float)
+        lam = _poles(self.natural_frequencies, self.damping_ratios)
+        jw = 1j * w[:, None]
+        rec = (self.residues[None] / (jw - lam)[:, None, :]
+               + self.residues.conj()[None] / (jw - lam.conj())[:, None, :]).sum(axis=-1)
+        rec = rec - self.lower_residuals[None] / (w[:, None] ** 2) + self.upper_residuals[None]
+        return rec * (1j * w[:, None]) ** _KIND_POWER[self.kind]
+
+    def mac(self, reference) -> np.ndarray:
+        """MAC of the fitted shapes against reference shapes (one per column) [-]
+
+        Parameters
+        ----------
+        reference : array_like
+            Reference shapes, p x q, one row per response point [-]
+        """
+        from .modal import mac
+
+        return mac(self.shapes, reference)
+
+
+def _poles(wn, zeta):
+    """Continuous poles -ζωn + jωd (upper half plane) from ωn and ζ < 1."""
+    wn, zeta = np.asarray(wn, float), np.asarray(zeta, float)
+    return wn * (-zeta + 1j * np.sqrt(np.maximum((1 - zeta) * (1 + zeta), 0.0)))
+
+
+def _modal_data(frequency, frf, kind, band, hz):
+    """(w, H) over the band, H as (F, p): the responses to one input, validated."""
+    power = _kind(kind)
+    w = _v.real(frequency, "frequency")
+    H = np.asarray(frf)
+    if H.dtype.kind not in "biufc":
+        raise TypeError(f"frf must be an array of numbers; got {H.dtype}")
+    if H.dtype.kind != "c":
+        raise ValueError("frf must be complex (real and imaginary parts) for a modal fit")
+    if H.ndim == 1:
+        H = H[:, None]
+    if H.ndim != 2 or w.ndim != 1 or H.shape[0] != w.size:
+        raise ValueError(f"frf must be (F,) or (F, responses) with F = frequency.size; got "
+                         f"shapes {H.shape} and {w.shape}")
+    if not np.all(np.isfinite(H)):
+        raise ValueError("frf must be finite (an estimate's NaN frequencies can be left out "
+                         "with band, or removed)")
+    if np.any(np.diff(w) <= 0):
+        raise ValueError("frequency must be strictly increasing")
+    w = 2 * np.pi * w if hz else w
+    if band is not None:
+        lo, hi = (float(b) * (2 * np.pi if hz else 1.0) for b in band)
+        if not lo < hi:
+            raise ValueError(f"band must be (low, high) with low < high; got {band!r}")
+        if hi <= w[0] or lo >= w[-1]:
+            raise ValueError(f"band {band!r} lies outside the data ({w[0]:.6g} to "
+                             f"{w[-1]:.6g} rad/s)")
+        keep = (w >= lo) & (w <= hi)
+        w, H = w[keep], H[keep]
+    keep = w > 0
+    w, H = w[keep], H[keep]
+    if w.size < 8:
+        raise ValueError(f"the band holds {w.size} frequencies above 0; at least 8 needed")
+    if not np.any(np.abs(H) > 0):
+        raise ValueError("frf is zero everywhere in the band: there is no response to fit")
+    return w, H, power
+
+
+def _lscf(w, H, order, dt):
+    """Poles of the common-denominator LSCF model of the given order (real coefficients,
+    basis z = exp(jωΔt)); continuous poles ln(z)/Δt."""
+    omega = np.exp(1j * np.outer(w * dt, np.arange(order + 1)))  # (K, n + 1)
+    R = (omega.conj().T @ omega).real
+    S = -np.einsum("kr,ko,ks->ors", omega.conj(), H, omega).real
+    T = np.einsum("kr,ko,ks->ors", omega.conj(), np.abs(H) ** 2, omega).real
+    Rinv_S = np.linalg.solve(R[None], S)  # (p, n+1, n+1)
+    M = (T - np.transpose(S, (0, 2, 1)) @ Rinv_S).sum(axis=0)
+    alpha = np.linalg.lstsq(M[:order, :order], -M[:order, order], rcond=None)[0]
+    coef = np.r_[alpha, 1.0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        lam = np.log(np.roots(coef[::-1]).astype(complex)) / dt
+    return lam[np.isfinite(lam)]
+
+
+def stabilisation_diagram(frequency, frf, *, max_order: int = 40, kind: FRFKind = "receptance",
+                          band=None, hz: bool = False) -> StabilisationDiagram:
+    r"""Poles of LSCF models of increasing order: the data behind a stabilisation diagram.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequencies, increasing; in Hz with ``hz=True`` [rad/s]
+    frf : array_like
+        Complex FRF, (F,), or (F, p) for p responses to one input [unit of the FRF]
+    max_order : int, optional
+        Highest number of poles of the model; orders 2, 4, ... up to it [-]
+    kind : {"receptance", "mobility", "accelerance"}, optional
+        What the FRF relates.
+    band : tuple of float, optional
+        (low, high) in the units of ``frequency``.
+    hz : bool, optional
+        Frequencies (and band) in Hz.
+
+    Returns
+    -------
+    StabilisationDiagram
+
+    Notes
+    -----
+    The least-squares complex-frequency method (LSCF; the single-reference form of
+    PolyMAX) fits :math:`H_o(\omega) = N_o(z)/D(z)` with one real denominator for every
+    response, :math:`z = e^{j\omega\Delta t}`, :math:`\Delta t = \pi/\omega_{max}`; the
+    numerators are eliminated from the normal equations, and the roots of D are the
+    discrete poles :math:`e^{\lambda\Delta t}`. Only poles in the band, with
+    :math:`0 < \zeta < 1`, are kept. Physical poles stay put as the order grows; noise
+    poles wander.
+    """
+    w, H, _ = _modal_data(frequency, frf, kind, band, hz)
+    return _diagram(w, H, max_order)
+
+
+def _diagram(w, H, max_order):
+    if isinstance(max_order, bool) or not isinstance(max_order, (int, np.integer)) \
+            or max_order < 2:
+        raise ValueError(f"max_order must be a whole number >= 2; got {max_order!r}")
+    limit = 2 * ((w.size - 2) // 2)
+    if max_order > limit:
+        raise ValueError(f"max_order {max_order} needs more than the band's {w.size} "
+                         f"frequencies; at most {limit}")
+    Hn = H / np.max(np.abs(H), axis=0)  # each response on one scale
+    dt = np.pi / w[-1]
+    rows = []
+    prev = None
+    for n in range(2, max_order + 1, 2):
+        lam = _lscf(w, Hn, n, dt)
+        lam = lam[(lam.imag > 0) & (lam.real < 0)]
+        wn = np.abs(lam)
+        z = -lam.real / wn
+        ok = (wn >= w[0]) & (wn <= w[-1]) & (z < 1)
+        wn, z = wn[ok], z[ok]
+        sf = np.zeros(wn.size, bool)
+        sd = np.zeros(wn.size, bool)
+        if prev is not None and prev[0].size:
+            for i in range(wn.size):
+                d = np.abs(prev[0] - wn[i]) / wn[i]
+                j = int(np.argmin(d))
+                sf[i] = d[j] <= _STABLE_FREQUENCY
+                sd[i] = sf[i] and abs(prev[1][j] - z[i]) <= _STABLE_DAMPING * z[i]
+        rows.append((np.full(wn.size, n), wn, z, sf, sd))
+        prev = (wn, z)
+    cat = [np.concatenate([r[k] for r in rows]) for k in range(5)]
+    return StabilisationDiagram(orders=cat[0], natural_frequencies=cat[1], damping_ratios=cat[2],
+                                stable_frequency=cat[3], stable_damping=cat[4],
+                                low=float(w[0]), high=float(w[-1]))
+
+
+def _track(diagram):
+    """Clusters of poles that persist across orders: seeded by the highest order's poles,
+    each lower order giving at most one pole to a cluster (the nearest within the stability
+    tolerances), so that two close modes stay two. Returns (wn, zeta, persistence) of each
+    cluster, its pole at the highest order as its estimate."""
+    orders = np.unique(diagram.orders)[::-1]
+    clusters = []  # [wn, zeta, count, last matched (wn, zeta)]
+    for n in orders:
+        sel = diagram.orders == n
+        wn, z = diagram.natural_frequencies[sel], diagram.damping_ratios[sel]
+        taken = set()
+        for c in clusters:
+            d = np.abs(wn - c[3][0]) / c[3][0]
+            dz = np.abs(z - c[3][1]) / np.maximum(c[3][1], 1e-12)
+            cand = [i for i in np.argsort(d) if i not in taken and d[i] <= _STABLE_FREQUENCY
+                    and dz[i] <= 4 * _STABLE_DAMPING]
+            if cand:
+                i = cand[0]
+                taken.add(i)
+                c[2] += 1
+                c[3] = (wn[i], z[i])
+        for i in range(wn.size):
+            if i not in taken:
+                clusters.append([wn[i], z[i], 1, (wn[i], z[i])])
+    return [(c[0], c[1], c[2]) for c in clusters]
+
+
+def _lsfd(w, H, lam):
+    """Residues R (p, N), lower and upper residuals (p,) of the receptances H (F, p), and
+    the fitted H, by linear least squares with the poles fixed."""
+    jw = 1j * w[:, None]
+    cols = []
+    for lr in lam:
+        a, b = 1 / (jw - lr), 1 / (jw - np.conj(lr))
+        cols += [a + b, 1j * (a - b)]  # R = x + iy: x (a + b) + y i (a - b)
+    low = -1.0 / w[:, None] ** 2
+    cols += [low, 1j * low, np.ones_like(jw), 1j * np.ones_like(jw)]
+    B = np.concatenate(cols, axis=1)  # (F, 2N + 4) complex
+    A = np.vstack([B.real, B.imag])
+    scale = np.linalg.norm(A, axis=0)
+    rhs = np.vstack([H.real, H.imag])
+    x = np.linalg.lstsq(A / scale, rhs, rcond=None)[0] / scale[:, None]  # (2N + 4, p)
+    N = lam.size
+    R = (x[0:2 * N:2] + 1j * x[1:2 * N:2]).T  # (p, N)
+    lower = x[2 * N] + 1j * x[2 * N + 1]
+    upper = x[2 * N + 2] + 1j * x[2 * N + 3]
+    return R, lower, upper, B @ x
+
+
+def fit_modes(frequency, frf, modes: int, *, kind: FRFKind = "receptance", band=None,
+              hz: bool = False, max_order: int | None = None,
+              added_decay_rate: float = 0.0) -> ModalFit:
+    r"""Fit several modes at once to one or several FRFs of one input.
+
+    Parameters
+    ----------
+    frequency : array_like
+        Frequencies, increasing; in Hz with ``hz=True`` [rad/s]
+    frf : array_like
+        Complex FRF, (F,), or (F, p) for p response points and one input (a column of the
+        FRF matrix) [unit of the FRF]
+    modes : int
+        Number of modes in the band [-]
+    kind : {"receptance", "mobility", "accelerance"}, optional
+        What the FRF relates; the modal constants are those of the receptance.
+    band : tuple of float, optional
+        (low, high) in the units of ``frequency``; the whole data by default.
+    hz : bool, optional
+        Frequencies (and band) in Hz; results in rad/s.
+    max_order : int, optional
+        Highest LSCF model order; by default 4 × modes + 20, capped by the data [-]
+    added_decay_rate : float, optional
+        The exponential window's :math:`1/\tau` (``FRFEstimate.added_decay_rate``), taken
+        off each mode's :math:`\zeta\omega_n` [1/s]
+
+    Returns
+    -------
+    ModalFit
+
+    Warns
+    -----
+    MechltiWarning
+        Fewer modes persist in the stabilisation diagram than asked for, a mode persists at
+        fewer than three orders, or the modes leave more than 10 % of the FRF unexplained;
+        the result's ``quality`` says which.
+
+    Notes
+    -----
+    The poles come from :func:`stabilisation_diagram` (LSCF): the modes are the clusters
+    of poles that persist longest across the model orders, each estimated by its pole at
+    the highest order, and each order lends a cluster at most one pole, so that two close
+    modes stay two. With the poles fixed, the residues of every response and the residual
+    terms :math:`-L/\omega^2 + U` of the modes outside the band follow by linear least
+    squares (LSFD) on the receptance :math:`H/(j\omega)^p`.
+
+    Examples
+    --------
+    Two modes 1 % apart in frequency:
+
+    >>> import numpy as np
+    >>> w = np.linspace(80.0, 120.0, 801)
+    >>> H = sum(1.0 / (wn**2 - w**2 + 2j * 0.005 * wn * w) for wn in (99.5, 100.5))
+    >>> fit = fit_modes(w, H, 2)
+    >>> fit.natural_frequencies.round(6).tolist(), fit.damping_ratios.round(8).tolist()
+    ([99.5, 100.5], [0.005, 0.005])
+    """
+    w, H, power = _modal_data(frequency, frf, kind, band, hz)
+    if isinstance(modes, bool) or not isinstance(modes, (int, np.integer)) or modes < 1:
+        raise ValueError(f"modes must be a whole number >= 1; got {modes!r}")
+    most = (w.size - 4) // 4
+    if modes > most:
+        raise ValueError(f"modes {modes} is more than the band's {w.size} frequencies can "
+                         f"hold (at most {most}: four real unknowns per mode and point)")
+    limit = 2 * ((w.size - 2) // 2)
+    if max_order is None:
+        max_order = min(4 * int(modes) + 20, limit)
+    decay = _v.scalar(added_decay_rate, "added_decay_rate", _v.nonnegative)
+    rec = H / (1j * w[:, None]) ** power  # receptance
+    diagram = _diagram(w, rec, max_order)
+    clusters = sorted(_track(diagram), key=lambda c: -c[2])
+    doubts = []
+    chosen = [c for c in clusters[:modes] if c[2] >= 2]
+    if len(chosen) < modes:
+        doubts.append(f"only {len(chosen)} of the {modes} modes asked for persist in the "
+                      "stabilisation diagram (the band holds fewer, or noise hides them)")
+    if not chosen:
+        raise ValueError("no pole persists in the band across model orders: there is no mode "
+                         "to fit (check the band and the FRF)")
+    chosen.sort(key=lambda c: c[0])
+    wn = np.array([c[0] for c in chosen])
+    zeta = np.array([c[1] for c in chosen])
+    persistence = np.array([c[2] for c in chosen])
+    weak = persistence < _MIN_PERSISTENCE
+    if weak.any():
+        doubts.append("modes at " + ", ".join(f"{x:.6g}" for x in wn[weak]) + " rad/s appear "
+                      f"at fewer than {_MIN_PERSISTENCE} model orders")
+    lam = _poles(wn, zeta)
+    R, lower, upper, fitted = _lsfd(w, rec, lam)
+    rel = float(np.linalg.norm(fitted - rec) / np.linalg.norm(rec))
+    if not rel <= 0.1:
+        doubts.append(f"the modes leave a relative residual of {rel:.3g}")
+    wd = np.imag(lam)
+    A = 2j * wd[None, :] * R
+    top = np.take_along_axis(A, np.argmax(np.abs(A), axis=0)[None, :], axis=0)
+    shapes = A / top
+    zeta_true = zeta - decay / wn
+    if np.any(zeta_true < 0):
+        doubts.append("added_decay_rate is larger than a mode's decay rate")
+    quality = _flag("fit_modes", doubts)
+    return ModalFit(natural_frequencies=wn, damping_ratios=zeta_true, modal_constants=A,
+                    residues=R, shapes=shapes, lower_residuals=lower, upper_residuals=upper,
+                    persistence=persistence, kind=kind, order=int(max_order),
+                    relative_residual=rel, quality=quality)
 
 
 # ----------------------------------------------------------------------------------------

@@ -363,3 +363,32 @@ def test_a_long_record_of_noise_costs_a_bounded_search(monkeypatch):
         fit = identify.fit_free_decay(t, x)
     assert fit.quality != "ok"
     assert sum(s == n for s in sizes) <= 2 * 3 * 100
+
+
+@pytest.mark.parametrize("zeta, long", [(0.03, True), (0.03, False), (0.2, True), (0.2, False)])
+def test_decrement_on_noisy_records_with_offset_and_mid_cycle_start(zeta, long):
+    # 3 % noise, a static offset, a start anywhere in the cycle; wn = 2 pi 7.3 rad/s at
+    # 400 Hz; records of 30/(zeta wn) (mostly noise once the decay is over) or 4 s. The
+    # period is estimated over the part of the record above the noise. Over 30 seeds each:
+    # the decrement succeeds wherever fit_free_decay does, within a few of its own standard
+    # deviations (the limits are the worst of 100 seeds, rounded up)
+    import warnings
+
+    from mechlti import MechltiWarning
+
+    wn, fs = 2 * np.pi * 7.3, 400.0
+    duration = 30 / (zeta * wn) if long else 4.0
+    worst = {0.03: 0.04, 0.2: 0.12}[zeta]
+    for seed in range(30):
+        rng = np.random.default_rng(1000 + seed)
+        t = np.arange(0.0, duration, 1 / fs)
+        phase = rng.uniform(0.0, 2 * np.pi)
+        x = sdof.free_response(wn, zeta, t + phase / wn, 1.0, 0.0)
+        x = x / np.max(np.abs(x)) + 0.5 + 0.03 * rng.standard_normal(t.size)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", MechltiWarning)
+            assert identify.fit_free_decay(t, x).quality == "ok"
+        d = identify.fit_decrement(t, x)
+        assert abs(d.damping_ratio - zeta) <= worst * zeta, (seed, d.damping_ratio)
+        assert abs(d.damping_ratio - zeta) <= 5 * d.damping_ratio_std, seed
+        assert d.natural_frequency == pytest.approx(wn, rel=0.03)
