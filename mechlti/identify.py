@@ -147,6 +147,8 @@ class FRFFit(Result):
     r_squared: float
     samples: int
     quality: str = "ok"
+    lower_residual: complex = 0j
+    upper_residual: complex = 0j
 
     _units = {"natural_frequency": "rad/s"}
 
@@ -159,8 +161,11 @@ class FRFFit(Result):
             Angular frequency [rad/s]
         """
         w = np.asarray(frequency, dtype=float)
-        return self.modal_constant * _frf_shape(w, self.natural_frequency, self.damping_ratio,
-                                                _KIND_POWER[self.kind])
+        p = _KIND_POWER[self.kind]
+        out = self.modal_constant * _frf_shape(w, self.natural_frequency, self.damping_ratio, p)
+        if self.lower_residual or self.upper_residual:
+            out = out + (-self.lower_residual / w**2 + self.upper_residual) * (1j * w) ** p
+        return out
 
 
 # ----------------------------------------------------------------------------------------
@@ -922,7 +927,8 @@ def half_power(frequency, frf, *, kind: FRFKind = "receptance", hz: bool = False
                            upper_frequency=w2, kind=kind)
 
 
-def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool = False) -> FRFFit:
+def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool = False,
+            residuals: bool = False) -> FRFFit:
     r"""Least-squares fit of a single-dof FRF to complex data.
 
     Parameters
@@ -937,6 +943,9 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
         (low, high): fit only inside this frequency band, in the units of ``frequency``.
     hz : bool, optional
         Frequencies (and band) in Hz; results in rad/s.
+    residuals : bool, optional
+        Also fit the terms :math:`(-L/\omega^2 + U)(j\omega)^p` that stand for the modes
+        below and above the band (complex L and U, in the receptance).
 
     Returns
     -------
@@ -977,10 +986,20 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
     band_edges = float(w[0]), float(w[-1])
     w, H = w / w_unit, H / h_unit
 
+    extra = (np.column_stack([-(1j * w) ** power / w**2, (1j * w) ** power])
+             if residuals else np.empty((w.size, 0)))
+
+    def linear(shape):
+        """A (and L, U) by complex least squares for the given shape."""
+        if not residuals:
+            return np.array([np.vdot(shape, H) / np.vdot(shape, shape)]), shape[:, None]
+        B = np.column_stack([shape, extra])
+        return np.linalg.lstsq(B, H, rcond=None)[0], B
+
     def residual(theta):
         shape = _frf_shape(w, math.exp(min(float(theta[0]), 700.0)), abs(theta[1]), power)
-        A = np.vdot(shape, H) / np.vdot(shape, shape)
-        r = A * shape - H
+        coef, B = linear(shape)
+        r = B @ coef - H
         return np.concatenate([r.real, r.imag])
 
     starts = []
@@ -1005,14 +1024,17 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
             break
     wn_u, zeta = math.exp(min(float(best.x[0]), 700.0)), abs(float(best.x[1]))
     shape = _frf_shape(w, wn_u, zeta, power)
-    A_u = complex(np.vdot(shape, H) / np.vdot(shape, shape))
-    r = A_u * shape - H
+    coef, B = linear(shape)
+    A_u = complex(coef[0])
+    r = B @ coef - H
     rel = float(np.linalg.norm(r) / np.linalg.norm(H))
     ss_tot = float(np.sum(np.abs(H - H.mean()) ** 2))
     r2 = 1 - float(np.sum(np.abs(r) ** 2)) / ss_tot
     with np.errstate(over="ignore", invalid="ignore"):
         wn = wn_u * w_unit
         A = A_u * h_unit * w_unit ** (2 - power)
+        lower = complex(coef[1]) * h_unit * w_unit ** (2 - power) if residuals else 0j
+        upper = complex(coef[2]) * h_unit / w_unit**power if residuals else 0j
     if not (math.isfinite(wn) and np.isfinite(A)):
         raise ValueError(f"frf and frequency give a natural frequency or modal constant outside "
                          f"the float64 range (wn = {wn!r}, A = {A!r})")
@@ -1030,7 +1052,8 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
         doubts.append("the search stopped at its limit of 2000 evaluations, not at an optimum")
     quality = _flag("fit_frf", doubts)
     return FRFFit(natural_frequency=wn, damping_ratio=zeta, modal_constant=A, kind=kind,
-                  relative_residual=rel, r_squared=r2, samples=int(w.size), quality=quality)
+                  relative_residual=rel, r_squared=r2, samples=int(w.size), quality=quality,
+                  lower_residual=lower, upper_residual=upper)
 
 
 # ----------------------------------------------------------------------------------------
@@ -1344,6 +1367,29 @@ def _lsfd(w, H, lam):
     return R, lower, upper, B @ x
 
 
+def _refine_poles(w, rec, wn, zeta):
+    """The poles that minimise the LSFD residual (variable projection: residues and
+    residual terms eliminated by linear least squares), from the LSCF estimates."""
+    from scipy import optimize
+
+    scale = np.max(np.abs(rec))
+    target = rec / scale
+
+    def residual(theta):
+        k = wn.size
+        lam = _poles(np.exp(theta[:k]), np.minimum(np.abs(theta[k:]), 0.999))
+        *_, fitted = _lsfd(w, target, lam)
+        r = fitted - target
+        return np.concatenate([r.real.ravel(), r.imag.ravel()])
+
+    sol = optimize.least_squares(residual, np.r_[np.log(wn), zeta], method="lm",
+                                 xtol=1e-12, ftol=1e-12, max_nfev=200 * (wn.size + 1))
+    k = wn.size
+    order = np.argsort(sol.x[:k])
+    return (np.exp(sol.x[:k])[order], np.minimum(np.abs(sol.x[k:]), 0.999)[order],
+            sol.status)
+
+
 def fit_modes(frequency, frf, modes: int, *, kind: FRFKind = "receptance", band=None,
               hz: bool = False, max_order: int | None = None,
               added_decay_rate: float = 0.0) -> ModalFit:
@@ -1384,11 +1430,13 @@ def fit_modes(frequency, frf, modes: int, *, kind: FRFKind = "receptance", band=
     Notes
     -----
     The poles come from :func:`stabilisation_diagram` (LSCF): the modes are the clusters
-    of poles that persist longest across the model orders, each estimated by its pole at
+    of poles that persist longest across the model orders, each started from its pole at
     the highest order, and each order lends a cluster at most one pole, so that two close
-    modes stay two. With the poles fixed, the residues of every response and the residual
-    terms :math:`-L/\omega^2 + U` of the modes outside the band follow by linear least
-    squares (LSFD) on the receptance :math:`H/(j\omega)^p`.
+    modes stay two. For given poles, the residues of every response and the residual terms
+    :math:`-L/\omega^2 + U` of the modes outside the band follow by linear least squares
+    (LSFD) on the receptance :math:`H/(j\omega)^p`; the poles are then refined to minimise
+    that least-squares residual (Levenberg–Marquardt over ln ωn and ζ of every mode, the
+    linear unknowns eliminated).
 
     Examples
     --------
@@ -1431,11 +1479,21 @@ def fit_modes(frequency, frf, modes: int, *, kind: FRFKind = "receptance", band=
     if weak.any():
         doubts.append("modes at " + ", ".join(f"{x:.6g}" for x in wn[weak]) + " rad/s appear "
                       f"at fewer than {_MIN_PERSISTENCE} model orders")
+    wn, zeta, status = _refine_poles(w, rec, wn, zeta)
+    if status == 0:
+        doubts.append("the refinement of the poles stopped at its evaluation limit")
     lam = _poles(wn, zeta)
     R, lower, upper, fitted = _lsfd(w, rec, lam)
     rel = float(np.linalg.norm(fitted - rec) / np.linalg.norm(rec))
     if not rel <= 0.1:
         doubts.append(f"the modes leave a relative residual of {rel:.3g}")
+    spacing = float(np.median(np.diff(w)))
+    narrow = 2 * zeta * wn < spacing
+    if narrow.any():
+        doubts.append("the half-power bandwidth 2 zeta wn of the modes at "
+                      + ", ".join(f"{x:.6g}" for x in wn[narrow]) + f" rad/s is below the "
+                      f"frequency spacing {spacing:.3g} rad/s: the FRF does not resolve them "
+                      "(a longer record, or a finer frequency step, does)")
     wd = np.imag(lam)
     A = 2j * wd[None, :] * R
     top = np.take_along_axis(A, np.argmax(np.abs(A), axis=0)[None, :], axis=0)
