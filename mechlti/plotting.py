@@ -22,6 +22,7 @@ __all__ = [
     "plot_design",
     "plot_decay_fit",
     "plot_frf_fit",
+    "plot_stabilisation",
     "plot_mode_shapes",
     "plot_frf_matrix",
 ]
@@ -385,6 +386,64 @@ def plot_frf_fit(frequency, frf, fit, *, axes=None):
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
     return {"data": data, "fit": fitted}
+
+
+def plot_stabilisation(diagram, frequency=None, frf=None, *, fit=None, ax=None):
+    """A stabilisation diagram: poles against model order, over the FRF's magnitude.
+
+    Parameters
+    ----------
+    diagram : StabilisationDiagram
+        Result of :func:`mechlti.identify.stabilisation_diagram`.
+    frequency : array_like, optional
+        Angular frequencies of an FRF to draw behind the poles [rad/s]
+    frf : array_like, optional
+        The FRF (F,) or (F, p); its magnitude (summed over the responses) is drawn on a
+        second y axis [unit of the FRF]
+    fit : ModalFit, optional
+        Result of :func:`mechlti.identify.fit_modes`: its natural frequencies are marked.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; a new figure by default.
+
+    Returns
+    -------
+    dict
+        ``{"new": PathCollection, "frequency": PathCollection, "stable": PathCollection}``
+        (poles unstable, stable in frequency only, stable in frequency and damping), and
+        ``"frf"`` (Line2D) and ``"modes"`` (list of Line2D) when those were given.
+    """
+    if ax is None:
+        (ax,) = new_axes(1, figsize=(7.0, 4.8))
+    d = diagram
+    only_f = d.stable_frequency & ~d.stable_damping
+    unstable = ~d.stable_frequency
+    out = {
+        "new": ax.scatter(d.natural_frequencies[unstable], d.orders[unstable], marker="x",
+                          s=12, c="0.6", label="new or moved"),
+        "frequency": ax.scatter(d.natural_frequencies[only_f], d.orders[only_f], marker="o",
+                                s=14, facecolors="none", edgecolors="tab:orange",
+                                label="stable frequency"),
+        "stable": ax.scatter(d.natural_frequencies[d.stable], d.orders[d.stable], marker="o",
+                             s=14, c="tab:blue", label="stable frequency and damping"),
+    }
+    ax.set_xlabel("ω [rad/s]")
+    ax.set_ylabel("model order [-]")
+    ax.set_xlim(d.low, d.high)
+    if frequency is not None and frf is not None:
+        w = np.asarray(frequency, dtype=float)
+        H = np.asarray(frf)
+        mag = np.abs(H) if H.ndim == 1 else np.abs(H).sum(axis=1)
+        keep = (w >= d.low) & (w <= d.high)
+        twin = ax.twinx()
+        (out["frf"],) = twin.semilogy(w[keep], mag[keep], color="0.3", lw=0.8, label="|FRF|")
+        twin.set_ylabel("|FRF| [unit of the FRF]")
+    if fit is not None:
+        out["modes"] = [ax.axvline(x, color="tab:red", lw=0.8, ls="--")
+                        for x in fit.natural_frequencies]
+    ax.legend(fontsize="small", loc="upper left")
+    ax.grid(True, alpha=0.3)
+    ax.set_title("stabilisation diagram (LSCF)")
+    return out
 
 
 def plot_mode_shapes(modes, *, count: int | None = None, coordinates=None, ax=None):

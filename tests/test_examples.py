@@ -59,6 +59,11 @@ EXPECTED = {
     # the peak checked against solve_ivp of the two pieces at rtol 1e-12: 0.035361305 m
     "plot_thruster_pulse.py": (r"peak displacement ([\d.]+) m", (0.0353613,), 5e-8),
     "plot_vehicle_bump.py": (r"undamped, r = 1: max z/B = ([\d.]+)", (1.570796,), 5e-7),
+    # identified against the frame's own modes (the first mode's wn and its exact value;
+    # zeta within 10 %: the leakage bias of H1 with 8192-sample segments)
+    "plot_modal_test.py": (r"mode 1: wn = ([\d.]+) rad/s \(exact ([\d.]+)\)(?:.|\n)*largest "
+                           r"error: wn ([\d.e+-]+), zeta ([\d.e+-]+)",
+                           (39.099, 39.099, 0.0, 0.0), 0.1),
     # closed-form ZOH and control.c2d agree to rounding; simulate equals forced_response
     "plot_zoh_landing_gear.py": (r"Phi ([\d.e+-]+), Gamma ([\d.e+-]+)\n.*difference\| ([\d.e+-]+) m",
                                  (0.0, 0.0, 0.0), 1e-12),

@@ -111,3 +111,21 @@ def test_titles_fit_and_legends_leave_the_curves_alone():
         r = _rendered(fig)
         legend, data = ax.get_legend().get_window_extent(r), ax.get_window_extent(r)
         assert legend.x0 >= data.x1 and legend.x1 <= fig.bbox.width  # beside, and inside the figure
+
+
+def test_stabilisation_diagram_draws_its_poles():
+    from mechlti import identify
+
+    w = np.linspace(50.0, 150.0, 801)
+    H = 1 / (80.0**2 - w**2 + 1.6j * w) + 1 / (120.0**2 - w**2 + 4.8j * w)
+    d = identify.stabilisation_diagram(w, H, max_order=20)
+    fit = identify.fit_modes(w, H, 2)
+    art = plotting.plot_stabilisation(d, w, H, fit=fit)
+    stable = d.stable
+    np.testing.assert_array_equal(art["stable"].get_offsets()[:, 0],
+                                  d.natural_frequencies[stable])
+    total = sum(len(art[k].get_offsets()) for k in ("new", "frequency", "stable"))
+    assert total == d.orders.size
+    assert [line.get_xdata()[0] for line in art["modes"]] == pytest.approx(
+        fit.natural_frequencies.tolist())
+    np.testing.assert_allclose(art["frf"].get_ydata(), np.abs(H))
