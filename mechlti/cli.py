@@ -114,7 +114,9 @@ def _build_parser() -> argparse.ArgumentParser:
                            "chosen by 0-based index or header name. decay: time [s] (default "
                            "column 0) and the record (default 1); frf: frequency (default 0, in "
                            "rad/s, or Hz with --hz) and the real and imaginary parts (default 1 "
-                           "and 2), or a magnitude column.")
+                           "and 2), or a magnitude column; or, with --force and --response, a "
+                           "time record of force and response from which the FRF is estimated "
+                           "(H1 by default).")
     what = ident.add_subparsers(dest="source", metavar="SOURCE", parser_class=_Parser,
                                 required=True)
     dec = what.add_parser("decay", help="a free-decay time record")
@@ -137,6 +139,24 @@ def _build_parser() -> argparse.ArgumentParser:
                     help="frequencies in Hz, and results also in Hz (default: rad/s)")
     fr.add_argument("--band", type=float, nargs=2, metavar=("LOW", "HIGH"),
                     help="fit only inside this band (units of the file)")
+    fr.add_argument("--modes", type=int, metavar="N",
+                    help="fit N modes at once (LSCF poles, LSFD residues) instead of one")
+    fr.add_argument("--force", metavar="COL",
+                    help="the file is a time record: its force column (estimate the FRF "
+                    "from it and --response)")
+    fr.add_argument("--response", metavar="COL", help="time record: the response column")
+    fr.add_argument("--time", default="0", metavar="COL",
+                    help="time record: the time column [s] (default: %(default)s)")
+    fr.add_argument("--estimator", default="H1", choices=["H1", "H2", "Hv"],
+                    help="time record: FRF estimator (default: %(default)s)")
+    fr.add_argument("--window", default="hann", choices=["hann", "boxcar"],
+                    help="time record: segment window, hann for random excitation, boxcar "
+                    "for an impact (default: %(default)s)")
+    fr.add_argument("--segment", type=int, metavar="N",
+                    help="time record: samples per segment (default: N/8 for hann, the whole "
+                    "record for boxcar)")
+    fr.add_argument("--write-uff", metavar="FILE.uff",
+                    help="write the FRF (read or estimated) as UFF type-58 records")
     for p in (dec, fr):
         p.add_argument("--plot", metavar="FILE.png", help="write the data with the fit over it")
         p.add_argument("--strict", action="store_true",
@@ -257,22 +277,56 @@ def _identify_fits(args) -> int:
 
             save_figure(plot_decay_fit(t, x, fit)["fit"].figure, args.plot)
     else:
-        f, H = records.read_frf(args.file, frequency=args.frequency, real=args.real,
-                                imag=args.imag, magnitude=args.magnitude, record=args.record)
+        if args.write_uff is not None and not args.write_uff.lower().endswith((".uff", ".unv")):
+            raise ValueError(f"--write-uff must name a .uff or .unv file; got {args.write_uff!r}")
+        if (args.force is None) != (args.response is None):
+            raise _UsageError("a time record needs both --force and --response")
+        if args.force is not None:
+            from . import frf
+
+            t, force, response = records.read_csv_columns(
+                args.file, [args.time, args.force, args.response],
+                what=["time", "force", "response"])
+            est = frf.estimate_frf(t, force, response, estimator=args.estimator,
+                                   window=args.window, segment=args.segment, kind=args.kind)
+            out["estimate"] = est
+            keep = np.isfinite(est.frf) & (est.frequency > 0)
+            f = est.frequency[keep] / (2 * math.pi if args.hz else 1.0)
+            H = est.frf[keep]
+        else:
+            f, H = records.read_frf(args.file, frequency=args.frequency, real=args.real,
+                                    imag=args.imag, magnitude=args.magnitude,
+                                    record=args.record)
         try:
             out["half_power"] = identify.half_power(f, H, kind=args.kind, hz=args.hz)
         except ValueError as exc:
             out["half_power"] = f"not applicable: {exc}"
-        if np.iscomplexobj(H):
+        w = f * (2 * math.pi if args.hz else 1.0)
+        if np.iscomplexobj(H) and args.modes is not None:
+            fit = identify.fit_modes(f, H, args.modes, kind=args.kind, band=args.band,
+                                     hz=args.hz)
+            out["modes"] = fit
+            if args.plot is not None:
+                from .plotting import plot_stabilisation, save_figure
+
+                diagram = identify.stabilisation_diagram(f, H, max_order=fit.order,
+                                                         kind=args.kind, band=args.band,
+                                                         hz=args.hz)
+                art = plot_stabilisation(diagram, w, H, fit=fit)
+                save_figure(art["stable"].figure, args.plot)
+        elif np.iscomplexobj(H):
             fit = identify.fit_frf(f, H, kind=args.kind, band=args.band, hz=args.hz)
             out["fit"] = fit
             if args.plot is not None:
                 from .plotting import plot_frf_fit, save_figure
 
-                w = f * (2 * math.pi if args.hz else 1.0)
                 save_figure(plot_frf_fit(w, H, fit)["fit"][0].figure, args.plot)
-        elif args.plot is not None:
-            raise ValueError("--plot needs a complex FRF (real and imaginary parts)")
+        elif args.plot is not None or args.modes is not None:
+            raise ValueError("--plot and --modes need a complex FRF (real and imaginary parts)")
+        if args.write_uff is not None:
+            if not np.iscomplexobj(H):
+                raise ValueError("--write-uff needs a complex FRF (real and imaginary parts)")
+            records.write_frf(args.write_uff, f, H, kind=args.kind, hz=args.hz)
     if args.json:
         data = {k: (v if isinstance(v, str) else v.to_dict()) for k, v in out.items()}
         print(json.dumps(_json_safe(data), indent=2))
@@ -283,6 +337,8 @@ def _identify_fits(args) -> int:
         print()
     if args.plot is not None:
         print(f"plot written to {args.plot}")
+    if getattr(args, "write_uff", None) is not None:
+        print(f"FRF written to {args.write_uff}")
     return 0
 
 

@@ -1,17 +1,20 @@
-"""Reading measured records: time histories and FRFs from CSV and UFF (type 58) files.
+"""Measured records: time histories and FRFs read from CSV and UFF (type 58) files, and
+FRFs written to UFF.
 
 Every malformed input raises a ``ValueError`` that names the file and the line (CSV) or
-the record (UFF). Reading never writes anything.
+the record (UFF). Reading never writes anything; :func:`write_frf` writes a whole file or
+none.
 """
 
 from __future__ import annotations
 
 import csv
 import os
+import tempfile
 
 import numpy as np
 
-__all__ = ["read_csv_columns", "read_time_record", "read_frf"]
+__all__ = ["read_csv_columns", "read_time_record", "read_frf", "write_frf"]
 
 
 def _column_index(spec, header, path, what):
@@ -226,3 +229,95 @@ def read_frf(path, *, frequency=0, real=1, imag=2, magnitude=None, record=None):
 
 def _is_uff(path) -> bool:
     return os.fspath(path).lower().endswith((".uff", ".unv"))
+
+
+# UFF specific data types of the ordinate for each kind of FRF (the denominator is force, 13)
+_UFF_ORDINATE = {"receptance": 8, "mobility": 11, "accelerance": 12}
+
+
+def write_frf(path, frequency, frf, *, kind: str = "receptance", hz: bool = False,
+              reference: tuple = (1, 3), responses=None, name: str = "mechlti") -> None:
+    """Write FRFs as UFF type-58 records (through ``pyuff``), atomically.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        Target ``.uff`` or ``.unv`` file; replaced if it exists, and whole or absent.
+    frequency : array_like
+        Frequencies, increasing; in Hz with ``hz=True`` [rad/s]
+    frf : array_like
+        Complex FRF, (F,), or (F, p) for p responses to the one input [unit of the FRF]
+    kind : {"receptance", "mobility", "accelerance"}, optional
+        What the FRF relates; written as the ordinate's data type.
+    hz : bool, optional
+        ``frequency`` is in Hz. The file always holds Hz, as UFF readers expect.
+    reference : tuple of int, optional
+        (node, direction) of the force.
+    responses : sequence of tuple of int, optional
+        (node, direction) of each response; (1, 3), (2, 3), ... by default.
+    name : str, optional
+        The records' first ID line.
+
+    Notes
+    -----
+    The values are written in binary double precision (UFF's binary type-58 form), so that
+    reading them back gives the same numbers; :func:`read_frf` reads them.
+    """
+    import pyuff
+
+    path = os.fspath(path)
+    if not _is_uff(path):
+        raise ValueError(f"path must end in .uff or .unv; got {path!r}")
+    if kind not in _UFF_ORDINATE:
+        raise ValueError(f"kind must be one of {tuple(_UFF_ORDINATE)}; got {kind!r}")
+    f = np.asarray(frequency, dtype=float)
+    H = np.asarray(frf)
+    if H.ndim == 1:
+        H = H[:, None]
+    if f.ndim != 1 or H.ndim != 2 or H.shape[0] != f.size or f.size < 2:
+        raise ValueError(f"frequency and frf must be (F,) and (F,) or (F, p); got shapes "
+                         f"{f.shape} and {np.shape(frf)}")
+    if not (np.all(np.isfinite(f)) and np.all(np.isfinite(H))):
+        raise ValueError("frequency and frf must be finite (an estimate's NaN frequencies "
+                         "have no UFF value)")
+    if np.any(np.diff(f) <= 0):
+        raise ValueError("frequency must be strictly increasing")
+    f_hz = f if hz else f / (2 * np.pi)
+    p = H.shape[1]
+    responses = [(j + 1, 3) for j in range(p)] if responses is None else list(responses)
+    if len(responses) != p:
+        raise ValueError(f"responses must give one (node, direction) per response ({p}); got "
+                         f"{len(responses)}")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise ValueError(f"{path}: its folder does not exist")
+    fd, tmp = tempfile.mkstemp(suffix=os.path.splitext(path)[1], prefix=".mechlti-",
+                               dir=folder)
+    os.close(fd)
+    os.unlink(tmp)  # pyuff creates the file itself
+    import gc
+    import warnings
+
+    try:
+        with warnings.catch_warnings():
+            # pyuff's binary writer leaves its file objects to the garbage collector: collect
+            # them here, where their ResourceWarning is known and harmless
+            warnings.simplefilter("ignore", ResourceWarning)
+            _write_58_sets(pyuff, tmp, responses, reference, name, kind, H, f_hz)
+            gc.collect()
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _write_58_sets(pyuff, tmp, responses, reference, name, kind, H, f_hz):
+    uff = pyuff.UFF(tmp)
+    for j, (node, direction) in enumerate(responses):
+        uff.write_sets(pyuff.prepare_58(
+            binary=1, func_type=4, id1=name, rsp_node=int(node), rsp_dir=int(direction),
+            ref_node=int(reference[0]), ref_dir=int(reference[1]), ord_data_type=6,
+            data=H[:, j].astype(complex), x=f_hz, abscissa_spacing=0,
+            abscissa_spec_data_type=18, ordinate_spec_data_type=_UFF_ORDINATE[kind],
+            orddenom_spec_data_type=13, z_axis_spec_data_type=0), mode="add")

@@ -174,3 +174,52 @@ def test_uff_header_that_disagrees_with_its_data_is_refused(tmp_path, decay, cla
                                          r"readable UFF file)"):
         records.read_time_record(p)
 
+
+
+def test_write_frf_round_trips_through_uff_exactly(tmp_path):
+    w = np.linspace(1.0, 100.0, 300)
+    H = 1 / (2500 - w**2 + 10j * w)
+    path = tmp_path / "frf.uff"
+    records.write_frf(path, w, np.column_stack([H, 2 * H]), kind="mobility")
+    f, h = records.read_frf(path)
+    np.testing.assert_allclose(2 * np.pi * f, w, rtol=1e-15)
+    np.testing.assert_array_equal(h, H)  # binary double precision
+    _, h2 = records.read_frf(path, record=1)
+    np.testing.assert_array_equal(h2, 2 * H)
+    with pytest.raises(ValueError, match="must be finite"):
+        records.write_frf(tmp_path / "nan.uff", w, np.where(w > 50, np.nan, H))
+    assert not (tmp_path / "nan.uff").exists()
+    with pytest.raises(ValueError, match="must end in .uff or .unv"):
+        records.write_frf(tmp_path / "frf.csv", w, H)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["frf.uff"]  # no temporary left
+
+
+def test_cli_identify_frf_from_a_time_record_with_several_modes(tmp_path):
+    from mechlti import MultiDofSystem, discrete
+
+    system = MultiDofSystem(np.diag([1.0, 1.0]), 0.2 * np.eye(2),
+                            [[200.0, -100.0], [-100.0, 200.0]], input_matrix=[1.0, 0.0])
+    T, N = 0.01, 2**16
+    u = np.random.default_rng(11).standard_normal(N)
+    y = discrete.simulate(system, T, u).outputs[0]
+    path = tmp_path / "test.csv"
+    np.savetxt(path, np.column_stack([np.arange(N) * T, u, y]), delimiter=",",
+               header="t,force,x1", comments="")
+    uff, png = tmp_path / "est.uff", tmp_path / "stab.png"
+    r = run("identify", "frf", str(path), "--force", "force", "--response", "x1", "--modes",
+            "2", "--segment", "4096", "--json", "--write-uff", str(uff), "--plot", str(png))
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    wn = np.sqrt([100.0, 300.0])
+    np.testing.assert_allclose(data["modes"]["natural_frequencies"], wn, rtol=2e-3)
+    assert data["estimate"]["estimator"] == "H1" and data["estimate"]["averages"] == 31
+    f, H = records.read_frf(uff)
+    assert f.size == 2048 and np.iscomplexobj(H)
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    # half of a time record is a usage error; a bad target writes nothing
+    r = run("identify", "frf", str(path), "--force", "force")
+    assert r.returncode == 2 and "needs both --force and --response" in r.stderr
+    r = run("identify", "frf", str(path), "--force", "force", "--response", "x1",
+            "--write-uff", str(tmp_path / "x.txt"))
+    assert r.returncode == 1 and "--write-uff must name a .uff" in r.stderr
+    assert not (tmp_path / "x.txt").exists()
