@@ -269,6 +269,12 @@ def estimate_frf(t, force, response, *, estimator: Estimator = "H1", window: str
     Gxx = np.zeros((F, m, m), complex)  # Gxx[f, i, j] = sum over segments of conj(X_i) X_j
     Gyx = np.zeros((F, p, m), complex)  # Gyx[f, q, i] = sum of conj(X_i) Y_q: csd(x_i, y_q)
     Gyy = np.zeros((F, p))
+    # each channel in units of its largest value, so that no spectrum overflows or
+    # underflows; H is scaled back at the end (coherence does not depend on the scales)
+    sx = np.max(np.abs(x), axis=1)
+    sy = np.max(np.abs(y), axis=1)
+    sy = np.where(sy > 0, sy, 1.0)
+    x, y = x / sx[:, None], y / sy[:, None]
     # segments as strided views of the records (no copy); the Hann segments' constant
     # detrend enters after the FFT: rfft(w (s - mean)) = rfft(w s) - mean rfft(w)
     seg_x = np.lib.stride_tricks.sliding_window_view(x, L, axis=-1)[:, ::step][:, :nseg]
@@ -320,6 +326,12 @@ def estimate_frf(t, force, response, *, estimator: Estimator = "H1", window: str
             explained = np.einsum("fqi,fqi->fq", H.conj(), Gyx).real
             coherence = explained / Gyy
     coherence = np.clip(np.nan_to_num(coherence, nan=0.0), 0.0, 1.0)
+    with np.errstate(over="ignore", invalid="ignore"):
+        H = H * (sy[:, None] / sx[None, :])[None]
+    lost = ~np.isfinite(H) & np.isfinite(H / (sy[:, None] / sx[None, :])[None])
+    if lost.any():
+        raise ValueError("the FRF of response over force is outside the float64 range "
+                         "(about 1.8e308): rescale response or force")
     bad = ~np.all(np.isfinite(H), axis=(1, 2))
     if bad.any():  # no force power there (the zeros of a hammer's spectrum)
         import warnings

@@ -852,8 +852,8 @@ def half_power(frequency, frf, *, kind: FRFKind = "receptance", hz: bool = False
         raise ValueError("the FRF peak lies at the edge of the data: the resonance must be "
                          "inside the frequency range")
     w, mag = w / w_unit, mag / mag_unit
-    with np.errstate(divide="ignore"):  # a zero magnitude is an infinite 1/|H|^2
-        inv = 1.0 / (mag * mag)
+    with np.errstate(divide="ignore", over="ignore"):  # a (near) zero magnitude: 1/|H|^2
+        inv = 1.0 / (mag * mag)  # infinite, which the local quadratics refuse
     u = w * w
     # g(u) = u^q / |H|^2 is exactly quadratic in u = w^2 (q = 0 receptance, 1 mobility;
     # the accelerance was turned into a receptance in 1/w): local quadratics through three
@@ -980,6 +980,8 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
         if keep.sum() < 5:
             raise ValueError(f"band {band!r} holds {int(keep.sum())} points; at least 5 needed")
         w, H = w[keep], H[keep]
+    if residuals:  # the lower residual -L/w^2 is infinite at w = 0: that point is left out
+        w, H = w[w > 0], H[w > 0]
     # fitted in units of the highest frequency and of the largest magnitude, so that no
     # power of w or |H|^2 overflows or underflows: H = A_u h_u w_u^(2 - p) shape(w / w_u)
     w_unit, h_unit = float(w[-1]), float(np.max(np.abs(H)))
@@ -997,9 +999,12 @@ def fit_frf(frequency, frf, *, kind: FRFKind = "receptance", band=None, hz: bool
         return np.linalg.lstsq(B, H, rcond=None)[0], B
 
     def residual(theta):
-        shape = _frf_shape(w, math.exp(min(float(theta[0]), 700.0)), abs(theta[1]), power)
-        coef, B = linear(shape)
-        r = B @ coef - H
+        with np.errstate(all="ignore"):  # a search step onto an undamped resonance
+            shape = _frf_shape(w, math.exp(min(float(theta[0]), 700.0)), abs(theta[1]), power)
+            if not np.all(np.isfinite(shape)):
+                return np.full(2 * w.size, 1e100)  # a finite wall the search turns back from
+            coef, B = linear(shape)
+            r = B @ coef - H
         return np.concatenate([r.real, r.imag])
 
     starts = []
@@ -1224,7 +1229,8 @@ def _modal_data(frequency, frf, kind, band, hz):
     keep = w > 0
     w, H = w[keep], H[keep]
     if w.size < 8:
-        raise ValueError(f"the band holds {w.size} frequencies above 0; at least 8 needed")
+        raise ValueError(f"frequency holds {w.size} values above 0 in the band; at least 8 "
+                         "are needed")
     if not np.any(np.abs(H) > 0):
         raise ValueError("frf is zero everywhere in the band: there is no response to fit")
     return w, H, power
@@ -1377,9 +1383,16 @@ def _refine_poles(w, rec, wn, zeta):
 
     def residual(theta):
         k = wn.size
-        lam = _poles(np.exp(theta[:k]), np.minimum(np.abs(theta[k:]), 0.999))
-        *_, fitted = _lsfd(w, target, lam)
-        r = fitted - target
+        with np.errstate(all="ignore"):  # a search step onto an undamped resonance
+            lam = _poles(np.exp(np.minimum(theta[:k], 700.0)),
+                         np.minimum(np.abs(theta[k:]), 0.999))
+            try:
+                *_, fitted = _lsfd(w, target, lam)
+            except np.linalg.LinAlgError:
+                fitted = None
+            if fitted is None or not np.all(np.isfinite(fitted)):
+                return np.full(2 * target.size, 1e100)  # a finite wall
+            r = fitted - target
         return np.concatenate([r.real.ravel(), r.imag.ravel()])
 
     sol = optimize.least_squares(residual, np.r_[np.log(wn), zeta], method="lm",
@@ -1460,7 +1473,13 @@ def fit_modes(frequency, frf, modes: int, *, kind: FRFKind = "receptance", band=
     if max_order is None:
         max_order = min(4 * int(modes) + 20, limit)
     decay = _v.scalar(added_decay_rate, "added_decay_rate", _v.nonnegative)
-    rec = H / (1j * w[:, None]) ** power  # receptance
+    with np.errstate(over="ignore"):
+        rec = H / (1j * w[:, None]) ** power  # receptance
+    rec_unit = float(np.max(np.abs(rec)))
+    if not 0 < rec_unit < np.inf:
+        raise ValueError("frf divided by (j frequency)^p, the receptance, is outside the "
+                         "float64 range")
+    rec = rec / rec_unit  # fitted in units of its largest value; scaled back at the end
     diagram = _diagram(w, rec, max_order)
     clusters = sorted(_track(diagram), key=lambda c: -c[2])
     doubts = []
@@ -1469,8 +1488,8 @@ def fit_modes(frequency, frf, modes: int, *, kind: FRFKind = "receptance", band=
         doubts.append(f"only {len(chosen)} of the {modes} modes asked for persist in the "
                       "stabilisation diagram (the band holds fewer, or noise hides them)")
     if not chosen:
-        raise ValueError("no pole persists in the band across model orders: there is no mode "
-                         "to fit (check the band and the FRF)")
+        raise ValueError("frf has no pole that persists across model orders in the band: "
+                         "there is no mode to fit (check the band and the data)")
     chosen.sort(key=lambda c: c[0])
     wn = np.array([c[0] for c in chosen])
     zeta = np.array([c[1] for c in chosen])
@@ -1494,6 +1513,11 @@ def fit_modes(frequency, frf, modes: int, *, kind: FRFKind = "receptance", band=
                       + ", ".join(f"{x:.6g}" for x in wn[narrow]) + f" rad/s is below the "
                       f"frequency spacing {spacing:.3g} rad/s: the FRF does not resolve them "
                       "(a longer record, or a finer frequency step, does)")
+    with np.errstate(over="ignore", invalid="ignore"):
+        R, lower, upper = R * rec_unit, lower * rec_unit, upper * rec_unit
+    if not (np.all(np.isfinite(R)) and np.all(np.isfinite(lower))
+            and np.all(np.isfinite(upper))):
+        raise ValueError("frf gives residues outside the float64 range")
     wd = np.imag(lam)
     A = 2j * wd[None, :] * R
     top = np.take_along_axis(A, np.argmax(np.abs(A), axis=0)[None, :], axis=0)

@@ -109,7 +109,7 @@ NO_UNIT = {"derivative", "approximate", "output", "normalized", "name", "system"
            "magnitude", "frf", "elements", "equilibrium", "parameters", "inputs", "search",
            "samples", "method", "normalization", "residual", "modes", "input_index",
            "coordinates", "entries", "excitation", "environment", "specs", "estimator",
-           "window"}
+           "window", "residuals", "reference", "responses", "diagram"}
 
 
 def _params(func):

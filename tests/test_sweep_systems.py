@@ -17,7 +17,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from mechlti import MechltiWarning, MultiDofSystem, discrete, identify, modal, sdof
+from mechlti import MechltiWarning, MultiDofSystem, discrete, frf, identify, modal, sdof
 
 CALLS = {}
 
@@ -174,7 +174,7 @@ def test_free_decay_fits(record):
 
 
 @st.composite
-def frf(draw):
+def frf_records(draw):
     """A single-mode receptance (w, H) over a band, with noise, sometimes spoiled."""
     n = draw(st.integers(8, 300))
     wn = draw(st.sampled_from([1e-3, 1.0, 2 * np.pi, 1e4]))
@@ -197,12 +197,28 @@ def frf(draw):
 
 
 @SETTINGS
-@given(data=frf())
+@given(data=frf_records())
 def test_frf_fits(data):
     w, H = data
     names = ("frequency", "frf")
     _check("identify.half_power", lambda: identify.half_power(w, H), names)
     _check("identify.fit_frf", lambda: identify.fit_frf(w, H), names)
+    _check("identify.fit_frf(residuals=True)", lambda: identify.fit_frf(w, H, residuals=True),
+           names)
+    _check("identify.fit_modes", lambda: identify.fit_modes(w, H, 1), names + ("modes",))
+
+
+@SETTINGS
+@given(record=decay(), noise=st.sampled_from([0.0, 1e-3, 1.0]))
+def test_frf_estimates(record, noise):
+    # a decay record as the response to an impulse-like force at its first sample
+    t, x = record
+    force = np.zeros(np.shape(x))
+    if force.size:
+        force[0] = 1.0
+    force = force + noise * np.random.default_rng(0).standard_normal(force.shape)
+    _check("frf.estimate_frf", lambda: frf.estimate_frf(t, force, x, window="boxcar"),
+           ("t", "force", "response", "segment"))
 
 
 @settings(max_examples=25, suppress_health_check=[HealthCheck.too_slow], deadline=None)
@@ -339,7 +355,8 @@ def test_the_sweeps_ran():
     expected = {"MultiDofSystem", "MultiDofSystem.modes", "MultiDofSystem.frf", "discrete.zoh",
                 "discrete.simulate", "modal.mac", "modal.modal_damping",
                 "identify.fit_free_decay", "identify.fit_decrement", "identify.fit_frf",
-                "identify.half_power", "LagrangeModel.linearize"}
+                "identify.half_power", "LagrangeModel.linearize", "identify.fit_modes",
+                "frf.estimate_frf"}
     assert expected <= set(CALLS), expected - set(CALLS)
     assert all(CALLS[name] >= 10 for name in expected), CALLS
 
