@@ -45,7 +45,10 @@ templates_path = ["_templates"]
 nitpicky = True
 
 # --- API pages --------------------------------------------------------------------------
-autosummary_generate = True
+# the API pages, named explicitly: an incremental build then generates the stubs of a
+# module page that is new since the last build (with True, autosummary scans only the
+# documents the previous build knew)
+autosummary_generate = [f"api/{name.split('.')[-1]}.rst" for name, _ in MODULES]
 autodoc_typehints = "none"  # the numpydoc sections give types and units
 autodoc_member_order = "bysource"
 numpydoc_show_class_members = False

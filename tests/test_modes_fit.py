@@ -124,6 +124,8 @@ def test_case2_two_modes_093_hz_apart_are_not_resolved_and_it_says_why():
     with pytest.warns(MechltiWarning, match="does not resolve them") as caught:
         fit = identify.fit_modes(f, H, 2, band=(180.0, 205.0), hz=True)
     assert fit.quality != "ok" and "relative residual" in str(caught[0].message)
+    with pytest.warns(MechltiWarning, match="ended at its bound 0.*single mode leaves"):
+        identify.fit_frf(f, H, band=(180.0, 205.0), hz=True)
     ema = pytest.importorskip("sdypy.EMA")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
