@@ -112,6 +112,13 @@ def test_case1_one_mode_near_212_hz_agrees_with_fit_frf_and_sdypy_ema():
     # refined by least squares): within a tenth of the frequency step, and 6 % in zeta
     assert m.nat_freq[0] == pytest.approx(fn, abs=0.03)
     assert m.nat_xi[0] == pytest.approx(fit.damping_ratios[0], rel=0.06)
+    # and its LSFD residue R of R/(jw - lambda) + conj: |R| to 1 %, the imaginary part
+    # (the one classical damping leaves) to 0.1 %
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        _, residue = m.get_constants(whose_poles="own", FRF_ind="all")
+    assert abs(fit.residues[0, 0]) == pytest.approx(abs(residue[0, 0]), rel=0.01)
+    assert fit.residues[0, 0].imag == pytest.approx(residue[0, 0].imag, rel=1e-3)
 
 
 def test_case2_two_modes_093_hz_apart_are_not_resolved_and_it_says_why():
