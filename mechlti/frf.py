@@ -34,14 +34,12 @@ import numpy as np
 
 from . import _validation as _v
 from ._result import Result
+from .modal import FRFKind  # one definition, in modal
 
 __all__ = ["estimate_frf", "FRFEstimate", "Estimator", "FRFKind"]
 
 #: The three estimators of :func:`estimate_frf`.
 Estimator = Literal["H1", "H2", "Hv"]
-#: What an FRF relates: displacement (receptance), velocity (mobility) or acceleration
-#: (accelerance) per unit force.
-FRFKind = Literal["receptance", "mobility", "accelerance"]
 
 _WINDOWS = ("hann", "boxcar")
 # segments are transformed this many at a time: the cross-spectra accumulate, so memory

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal, NamedTuple, get_args
+from typing import NamedTuple, get_args
 
 import numpy as np
 
@@ -19,6 +19,7 @@ from . import _validation as _v
 from ._result import Result
 from .damping import damping_ratio_from_decrement
 from .damping import regime as damping_regime
+from .modal import FRFKind  # one definition, in modal
 
 __all__ = [
     "fit_decrement",
@@ -37,9 +38,6 @@ __all__ = [
     "START_SAMPLES",
 ]
 
-#: What an FRF relates: displacement (receptance), velocity (mobility) or acceleration
-#: (accelerance) per unit force.
-FRFKind = Literal["receptance", "mobility", "accelerance"]
 
 _TWO_PI = 2.0 * np.pi
 

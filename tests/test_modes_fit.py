@@ -19,6 +19,18 @@ def load(name):
         return {k: d[k] for k in d.files}
 
 
+def ema_model(f, H, band, approx):
+    """sdypy-EMA's LSCF on the same FRF and band, its poles picked nearest ``approx`` [Hz]."""
+    ema = pytest.importorskip("sdypy.EMA")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        m = ema.Model(frf=H[None, :], freq=f, lower=band[0], upper=band[1], pol_order_high=40,
+                      frf_type="receptance")
+        m.get_poles(show_progress=False)
+        m.select_closest_poles(approx, f_window=5)
+    return m
+
+
 def modal_sum(w, wn, zeta, A, lower=0.0, upper=0.0):
     """Receptances sum_r A_r / (wn_r^2 - w^2 + 2j zeta_r wn_r w) - L/w^2 + U, (F, p)."""
     den = wn[None, :] ** 2 - w[:, None] ** 2 + 2j * (zeta * wn)[None, :] * w[:, None]
@@ -101,13 +113,7 @@ def test_case1_one_mode_near_212_hz_agrees_with_fit_frf_and_sdypy_ema():
     # the FRF's step is 0.3125 Hz: the two fits agree far inside it, and in zeta to 1 %
     assert fn == pytest.approx(single.natural_frequency / (2 * np.pi), abs=0.005)
     assert fit.damping_ratios[0] == pytest.approx(single.damping_ratio, rel=0.01)
-    ema = pytest.importorskip("sdypy.EMA")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        m = ema.Model(frf=H[None, :], freq=f, lower=150, upper=300, pol_order_high=40,
-                      frf_type="receptance")
-        m.get_poles(show_progress=False)
-        m.select_closest_poles([212.0], f_window=5)
+    m = ema_model(f, H, (150, 300), [212.0])
     # sdypy-EMA's LSCF pole: 212.082 Hz, zeta 0.000828 (the unrefined pole; mechlti's is
     # refined by least squares): within a tenth of the frequency step, and 6 % in zeta
     assert m.nat_freq[0] == pytest.approx(fn, abs=0.03)
@@ -133,13 +139,7 @@ def test_case2_two_modes_093_hz_apart_are_not_resolved_and_it_says_why():
     assert fit.quality != "ok" and "relative residual" in str(caught[0].message)
     with pytest.warns(MechltiWarning, match="ended at its bound 0.*single mode leaves"):
         identify.fit_frf(f, H, band=(180.0, 205.0), hz=True)
-    ema = pytest.importorskip("sdypy.EMA")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        m = ema.Model(frf=H[None, :], freq=f, lower=180, upper=205, pol_order_high=40,
-                      frf_type="receptance")
-        m.get_poles(show_progress=False)
-        m.select_closest_poles([192.5, 193.4], f_window=5)
+    m = ema_model(f, H, (180, 205), [192.5, 193.4])
     assert m.nat_freq[0] == pytest.approx(m.nat_freq[1], abs=1e-9)
 
 
