@@ -1435,8 +1435,9 @@ def fit_modes(frequency, frf, modes: int, *, kind: FRFKind = "receptance", band=
     -----
     MechltiWarning
         Fewer modes persist in the stabilisation diagram than asked for, a mode persists at
-        fewer than three orders, or the modes leave more than 10 % of the FRF unexplained;
-        the result's ``quality`` says which.
+        fewer than three orders, the modes leave more than 10 % of the FRF unexplained, or
+        a mode's half-power bandwidth 2ζωn is below the frequency step (the FRF does not
+        resolve it); the result's ``quality`` says which.
 
     Notes
     -----
