@@ -535,10 +535,10 @@ START_SAMPLES = 20_000
 def _long_record_starts(t, x) -> list:
     """Starting (ωn, ζ) for a long record, each from a fit to a short sub-record.
 
-    Two sub-records of START_SAMPLES samples: the head of the record (the strongest part of
-    a decay, at the full sampling rate) and the means of START_SAMPLES consecutive blocks
-    (the whole span, for a slow mode sampled fast). Their fits' warnings stay inside: only
-    the fit to the whole record speaks.
+    Sub-records of START_SAMPLES samples: the head of the record (the strongest part of a
+    decay, at the full sampling rate), and, when the head's fit is doubtful, the means of
+    START_SAMPLES consecutive blocks (the whole span, for a slow mode sampled fast). Their
+    fits' warnings stay inside: only the fit to the whole record speaks.
     """
     import warnings
 
@@ -556,6 +556,8 @@ def _long_record_starts(t, x) -> list:
             warnings.simplefilter("ignore", MechltiWarning)
             fit = fit_free_decay(ts, xs)
         starts.append((fit.natural_frequency, fit.damping_ratio))
+        if fit.quality == "ok":
+            break  # the head determines the mode: its optimum is the start
     return starts
 
 
@@ -586,10 +588,10 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     there.
 
     The cost grows linearly with the record's length: a record longer than
-    2 × :data:`START_SAMPLES` samples takes its starting values from fits to two
-    sub-records of :data:`START_SAMPLES` samples (its head, and its block means), and the
-    search over the whole record is limited to 100 evaluations from each (500 for a short
-    record); a fit that reaches the limit says so in its ``quality``.
+    2 × :data:`START_SAMPLES` samples takes its starting values from a fit to its head of
+    :data:`START_SAMPLES` samples (and, when that fit is doubtful, to its block means as
+    well), and the search over the whole record is limited to 100 evaluations from each
+    (500 for a short record); a fit that reaches the limit says so in its ``quality``.
 
     Examples
     --------

@@ -681,6 +681,7 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
             raise ValueError("modes applies to method='modal'; got method='direct'")
     if residual and modes is None:
         raise ValueError("residual needs modes (a truncation) to correct for")
+    bound = np.inf  # the direct route's solve has no cheap bound: its result is checked
     if method == "direct" or (method == "auto" and not modal_ok and modes is None):
         Z = (K[None] - (w**2)[:, None, None] * M[None]
              + 1j * w[:, None, None] * (C + G)[None])
@@ -711,6 +712,11 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
         with np.errstate(over="ignore", invalid="ignore"):  # checked below
             full = (W.T @ modal_ri).view(complex).reshape(out.size, cols.size, w.size)
         H = np.moveaxis(full, -1, 0)  # (F, o, i), python-control's layout transposed
+        # |H| <= max|W| sum_r |modal_r|: when that bound is far inside the float range no
+        # entry can have overflowed, and the pass over the (possibly huge) H is saved
+        with np.errstate(over="ignore", invalid="ignore"):
+            bound = float(np.max(np.abs(W))) * float(np.max(np.abs(modal).sum(axis=1)))
+            bound *= float(np.max(w)) ** p if p else 1.0
         if residual and m < n:
             rest = nm.shapes[:, m:]
             lam_rest = nm.eigenvalues[m:]
@@ -718,9 +724,12 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
                 raise ValueError("residual flexibility needs the truncated modes to be elastic")
             R = (rest[out] / lam_rest) @ (rest.T @ Ein)
             H = H + R[None]
+            bound += float(np.max(np.abs(R))) * (float(np.max(w)) ** p if p else 1.0)
     if p:
         with np.errstate(over="ignore", invalid="ignore"):  # checked below
             H = H * ((1j * w) ** p)[:, None, None]
+    if bound < 1e300:
+        return H
     return _v.representable("the FRF", lambda: H, "rescale frequency, mass, stiffness or "
                             "damping (a receptance past 1.8e308, or a frequency whose power "
                             "overflows)")
