@@ -359,12 +359,17 @@ def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
         raise ValueError(f"cycles must be a whole number >= 1; got {cycles!r}")
     _v.uniform_step(t, "the decrement's period estimate and windows count samples; "
                     "fit_free_decay takes any time stamps", 1e-3)
-    # times from the record's start and the record less its median: epoch time stamps and
-    # large static offsets keep their digits
+    # times from the record's start and the record, in units of its largest value, less
+    # its median: epoch time stamps and large static offsets keep their digits, and no
+    # square of the record overflows
+    unit = float(np.max(np.abs(x)))
+    x = x / unit
     t0, level = float(t[0]), float(np.median(x))
     t, x = t - t0, x - level
     period, offset, noise = _decay_period(t, x)
     offset += level
+    # a noise-free record's prediction residual can be exactly 0: rounding is the floor
+    noise = max(noise, 1e-15 * float(np.ptp(x)))
     ext = _extremes(t, x, period, noise)
     if cycles is None:
         delta, delta_std, method = _decrement_by_least_squares(ext)
@@ -379,10 +384,10 @@ def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
     return DecrementFit(
         decrement=float(delta), decrement_std=float(delta_std), damping_ratio=float(zeta),
         damping_ratio_std=dz, damped_frequency=wd,
-        natural_frequency=wd / math.sqrt((1 - zeta) * (1 + zeta)), offset=float(offset),
+        natural_frequency=wd / math.sqrt((1 - zeta) * (1 + zeta)), offset=float(offset) * unit,
         peaks_used=int(ext.times.size if cycles is None else 2), method=method,
         peak_times=ext.times + t0,
-        peak_values=ext.amplitudes * ext.first_sign * (-1.0) ** ext.index)
+        peak_values=ext.amplitudes * ext.first_sign * (-1.0) ** ext.index * unit)
 
 
 _USE_THE_FIT = "; fit_free_decay fits the closed form and handles every regime"
@@ -607,7 +612,11 @@ def fit_free_decay(t, x) -> FreeDecayFit:
     from . import sdof
 
     t, x = _record(t, x)
-    level = float(np.median(x))  # a large static offset keeps its digits out of the fit
+    # the record in units of its largest value (no square of it can overflow), less its
+    # median (a large static offset keeps its digits out of the fit); both undone at the end
+    unit = float(np.max(np.abs(x)))
+    x = x / unit
+    level = float(np.median(x))
     x = x - level
     tt = t - t[0]
 
@@ -730,9 +739,9 @@ def fit_free_decay(t, x) -> FreeDecayFit:
                       "optimum")
     quality = _flag("fit_free_decay", doubts)
     return FreeDecayFit(natural_frequency=wn, natural_frequency_std=wn_std, damping_ratio=zeta,
-                        damping_ratio_std=z_std, x0=float(coef[0]), v0=float(coef[1]),
-                        offset=float(coef[2]) + level, regime=regime,
-                        residual_rms=float(math.sqrt(np.mean(r * r))),
+                        damping_ratio_std=z_std, x0=float(coef[0]) * unit,
+                        v0=float(coef[1]) * unit, offset=(float(coef[2]) + level) * unit,
+                        regime=regime, residual_rms=float(math.sqrt(np.mean(r * r))) * unit,
                         r_squared=r2, samples=int(x.size), quality=quality)
 
 
@@ -870,14 +879,18 @@ def half_power(frequency, frf, *, kind: FRFKind = "receptance", hz: bool = False
         return np.polyfit(u[sel], g[sel], 2)
 
     ga, gb, gc = quadratic(slice(i - 1, i + 2))
-    if q == 0 and ga > 0 and u[i - 1] <= -gb / (2 * ga) <= u[i + 1]:
-        u_peak = -gb / (2 * ga)
-        inv_peak = gc - gb * gb / (4 * ga)
-    elif q == 1 and ga > 0 and gc > 0 and u[i - 1] <= math.sqrt(gc / ga) <= u[i + 1]:
-        u_peak = math.sqrt(gc / ga)  # minimum of g / u = a u + b + c / u
-        inv_peak = 2 * math.sqrt(ga * gc) + gb
-    else:
-        u_peak, inv_peak = u[i], inv[i]
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        if q == 0 and ga > 0 and u[i - 1] <= -gb / (2 * ga) <= u[i + 1]:
+            u_peak = -gb / (2 * ga)
+            inv_peak = gc - gb * gb / (4 * ga)
+        elif q == 1 and ga > 0 and gc > 0 and u[i - 1] <= np.sqrt(gc / ga) <= u[i + 1]:
+            u_peak = float(np.sqrt(gc / ga))  # minimum of g / u = a u + b + c / u
+            inv_peak = 2 * float(np.sqrt(ga * gc)) + gb
+        else:
+            u_peak, inv_peak = u[i], inv[i]
+    if not (np.isfinite(u_peak) and np.isfinite(inv_peak) and inv_peak > 0):
+        raise ValueError("frf has a spike, not a resonance, at its largest magnitude: no "
+                         "half-power points to read")
     level = 2.0 * inv_peak  # |H|^2 halved
 
     def crossing(indices):

@@ -1205,12 +1205,18 @@ class LagrangeModel:
             from ._jets import Unsupported
 
             try:
-                lin = self._linearize_jets(eq, values)
+                with np.errstate(all="ignore"):  # non-finite results are refused below
+                    lin = self._linearize_jets(eq, values)
             except Unsupported:
                 lin = self._linearize_energies(eq, values)
         else:
             lin = self._linearize_equations(eq, values)
         M, C, K, E = lin.mass, lin.damping, lin.stiffness, lin.input_matrix
+        for a, what in ((M, "mass"), (C, "damping"), (K, "stiffness"), (E, "input")):
+            if not np.all(np.isfinite(np.asarray(a, dtype=float))):
+                raise ValueError(f"the {what} matrix at the equilibrium {self._describe(eq)} is "
+                                 "not finite: the energies or the equilibrium overflow there "
+                                 "(rescale the parameters or the coordinates)")
         off = self._not_equilibrium(lin.residual, K, eq) if check else None
         if off is not None:
             raise ValueError(f"the point {self._describe(eq)} is not an equilibrium: the static "

@@ -203,7 +203,11 @@ def _eigenproblem(M, K):
     from scipy import linalg
 
     kM, kK, ratio = _scales(M, K)
-    lam, phi = linalg.eigh(K / kK if kK > 0.0 else K, M / kM)
+    try:
+        lam, phi = linalg.eigh(K / kK if kK > 0.0 else K, M / kM)
+    except np.linalg.LinAlgError:
+        raise ValueError("mass must be positive definite (its Cholesky factorisation failed)"
+                         ) from None
     with np.errstate(over="ignore", under="ignore"):
         lam = lam * ratio
     if not np.all(np.isfinite(lam)):
@@ -296,9 +300,12 @@ def normal_modes(mass, stiffness, damping=None, *, normalization: Normalization 
         coupling = np.where(off == 0.0, 0.0, np.abs(off) / root[:, None] / root[None, :])
     nonprop = float(np.max(coupling)) if n > 1 else 0.0
     elastic = np.array([k == "elastic" for k in kinds])
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         zeta = np.where(elastic, c_modal / (2.0 * np.sqrt(np.abs(k_modal))
                                             * np.sqrt(np.abs(m_modal))), np.nan)
+    if not np.all(np.isfinite(zeta[elastic])):
+        raise ValueError("damping against stiffness and mass gives modal damping ratios "
+                         "outside the float64 range (about 1.8e308)")
     return NormalModes(
         natural_frequencies=np.sqrt(np.abs(lam)), eigenvalues=lam, kinds=kinds, shapes=phi,
         modal_masses=m_modal, modal_stiffnesses=k_modal, modal_dampings=c_modal,
@@ -354,6 +361,14 @@ class ComplexModes(Result):
         return self.right[: self.right.shape[0] // 2]
 
 
+def _column_norms(X):
+    """Euclidean norms of the columns, scaled by their largest entries (np.linalg.norm
+    squares them and overflows past 1e154)."""
+    top = np.max(np.abs(X), axis=0)
+    safe = np.where(top > 0, top, 1.0)
+    return top * np.linalg.norm(X / safe, axis=0)
+
+
 def complex_modes(state_matrix) -> ComplexModes:
     r"""Complex modes from the state-space eigenproblem.
 
@@ -389,7 +404,7 @@ def complex_modes(state_matrix) -> ComplexModes:
     # eigenvalues of a matrix with entries past about 1e138 (it returned -1.5e138 for
     # -1e150); the power of two keeps the scaling exact
     top = float(np.max(np.abs(A))) if A.size else 0.0
-    s = 2.0 ** math.frexp(top)[1] if top > 0.0 else 1.0
+    s = math.ldexp(1.0, math.frexp(top)[1] - 1) if top > 0.0 else 1.0  # <= top: no overflow
     lam, W, V = linalg.eig(A / s, left=True, right=True)
     lam = lam * s
     mod = np.abs(lam)
@@ -410,7 +425,24 @@ def complex_modes(state_matrix) -> ComplexModes:
     disp = V[:n] if n else V
     k = np.argmax(np.abs(disp), axis=0)
     V = V / disp[k, np.arange(V.shape[1])]
-    W = W / np.conj(np.einsum("ij,ij->j", np.conj(W), V))
+    # w_r^H v_r = 1: from unit vectors (their complex cosine c; zero for a defective
+    # eigenvalue) so that no product of norms overflows: w_r = (w_r/|w_r|) / (conj(c) |v_r|)
+    Wu = W / _column_norms(W)
+    Vn = _column_norms(V)
+    c = np.einsum("ij,ij->j", np.conj(Wu), V / Vn)
+    defective = np.abs(c) <= 1e3 * np.finfo(float).eps
+    if defective.any():
+        import warnings
+
+        from ._warnings import MechltiWarning
+
+        warnings.warn("complex_modes: the state matrix is defective (a repeated eigenvalue "
+                      "without a full set of eigenvectors: a rigid-body mode or exactly "
+                      f"critical damping); the left vectors of {int(defective.sum())} "
+                      "eigenvalue(s) cannot be normalised against the right ones and are "
+                      "returned as computed", MechltiWarning, stacklevel=2)
+    with np.errstate(under="ignore"):
+        W = np.where(defective, W, Wu / (np.conj(np.where(defective, 1.0, c)) * Vn))
     mod = np.abs(lam)
     with np.errstate(divide="ignore", invalid="ignore"):
         zeta = np.where(mod > 0, -lam.real / mod, np.nan)
@@ -683,8 +715,12 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
         raise ValueError("residual needs modes (a truncation) to correct for")
     bound = np.inf  # the direct route's solve has no cheap bound: its result is checked
     if method == "direct" or (method == "auto" and not modal_ok and modes is None):
-        Z = (K[None] - (w**2)[:, None, None] * M[None]
-             + 1j * w[:, None, None] * (C + G)[None])
+        with np.errstate(over="ignore", invalid="ignore"):
+            Z = (K[None] - (w**2)[:, None, None] * M[None]
+                 + 1j * w[:, None, None] * (C + G)[None])
+        if not np.all(np.isfinite(Z)):
+            raise ValueError("frequency squared times mass overflows float64 in the dynamic "
+                             "stiffness K - w^2 M + j w C: rescale frequency")
         with np.errstate(all="raise"):
             try:
                 X = np.linalg.solve(Z, np.broadcast_to(Ein, (w.size, n, cols.size)))
@@ -715,8 +751,8 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
         # |H| <= max|W| sum_r |modal_r|: when that bound is far inside the float range no
         # entry can have overflowed, and the pass over the (possibly huge) H is saved
         with np.errstate(over="ignore", invalid="ignore"):
-            bound = float(np.max(np.abs(W))) * float(np.max(np.abs(modal).sum(axis=1)))
-            bound *= float(np.max(w)) ** p if p else 1.0
+            wp = np.max(w) ** p if p else np.float64(1.0)  # numpy power: inf, not an error
+            bound = np.max(np.abs(W)) * np.max(np.abs(modal).sum(axis=1)) * wp
         if residual and m < n:
             rest = nm.shapes[:, m:]
             lam_rest = nm.eigenvalues[m:]
@@ -724,7 +760,8 @@ def frf_matrix(system, frequency, *, kind: FRFKind = "receptance", dofs=None, in
                 raise ValueError("residual flexibility needs the truncated modes to be elastic")
             R = (rest[out] / lam_rest) @ (rest.T @ Ein)
             H = H + R[None]
-            bound += float(np.max(np.abs(R))) * (float(np.max(w)) ** p if p else 1.0)
+            with np.errstate(over="ignore", invalid="ignore"):
+                bound = bound + np.max(np.abs(R)) * wp
     if p:
         with np.errstate(over="ignore", invalid="ignore"):  # checked below
             H = H * ((1j * w) ** p)[:, None, None]

@@ -324,12 +324,16 @@ def transition_matrix(natural_frequency, damping_ratio, t) -> np.ndarray:
     wn, zeta, t = _v.broadcast(natural_frequency=wn0, damping_ratio=zeta0, t=t0)
     shape = t.shape
     wn, zeta, t = wn.ravel(), zeta.ravel(), t.ravel()
-    k = _Kernel(zeta, _phase(wn, zeta, t))
     out = np.empty(t.shape + (2, 2))
-    out[:, 0, 0] = k.phi11()  # Eqs. 2.22a, 2.24a, 2.25a
-    out[:, 0, 1] = k.q / wn
-    out[:, 1, 0] = -wn * k.q
-    out[:, 1, 1] = k.phi22()
+    with np.errstate(over="ignore", invalid="ignore"):  # t < 0 grows: checked below
+        k = _Kernel(zeta, _phase(wn, zeta, t))
+        out[:, 0, 0] = k.phi11()  # Eqs. 2.22a, 2.24a, 2.25a
+        out[:, 0, 1] = k.q / wn
+        out[:, 1, 0] = -wn * k.q
+        out[:, 1, 1] = k.phi22()
+    _v.refuse_out_of_range(~np.all(np.isfinite(out), axis=(1, 2)),
+                           "the transition matrix e^(A t) (it grows for t < 0)",
+                           natural_frequency=wn, damping_ratio=zeta, t=t)
     return out.reshape(shape + (2, 2))
 
 

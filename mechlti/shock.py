@@ -906,7 +906,11 @@ def miles_rms(natural_frequency, damping_ratio, level):
     z = _v.positive(damping_ratio, "damping_ratio")
     s = _v.positive(level, "level")
     f, z, s = _v.broadcast(natural_frequency=f, damping_ratio=z, level=s)
-    return _v.finish(np.sqrt(0.5 * math.pi * f * s / (2.0 * z)), f, z, s)
+    # each factor under its own root: f s may overflow where the rms does not
+    out = _v.in_range("the Miles rms",
+                      lambda f, z, s: np.sqrt(f) * np.sqrt(s) * math.sqrt(0.25 * math.pi)
+                      / np.sqrt(z), natural_frequency=f, damping_ratio=z, level=s)
+    return _v.finish(out, f, z, s)
 
 
 def peak_factor(zero_crossing_rate, duration):

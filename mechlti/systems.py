@@ -975,13 +975,17 @@ class MultiDofSystem:
         self._inputs = tuple(_names(inputs, "inputs", E.shape[1],
                                     [f"F{j + 1}" for j in range(E.shape[1])]))
         # the state matrices hold M^-1 K, M^-1 (C + G) and M^-1 E: their scales must be floats
+        # ... with headroom for M^-1 K and M^-1 (C + G): entries past 1e300 leave the
+        # eigensolvers and their products no room (Gamma is formed with B scaled)
         kM, _, _ = modal._scales(M, K)
-        for a, what in ((C, "damping"), (gyro, "gyroscopic"), (E, "input_matrix")):
+        for a, what, limit in ((K, "stiffness", 1e300), (C, "damping", 1e300),
+                               (gyro, "gyroscopic", 1e300), (E, "input_matrix", np.inf)):
             with np.errstate(over="ignore"):
                 ratio = float(np.max(np.abs(a))) / kM if a.size else 0.0
-            if not ratio < np.inf:
+            if not (ratio <= limit and ratio < np.inf):
                 raise ValueError(f"{what}/mass ratio {float(np.max(np.abs(a)))!r}/{kM!r} "
-                                 f"overflows float64: the state matrix would hold it")
+                                 f"is past {min(limit, 1.8e308):g}: the state matrix would hold "
+                                 f"it (rescale the units)")
         for a in (M, C, K, E, gyro):
             a.setflags(write=False)
         self._M, self._C, self._K, self._E, self._G = M, C, K, E, gyro

@@ -54,6 +54,20 @@ def _numbers(result):
         return [np.ravel(result.mass), np.ravel(result.stiffness), result.natural_frequencies]
     if isinstance(result, (tuple, list)):
         return [x for r in result for x in _numbers(r)]
+    if type(result).__name__ == "NormalModes":
+        # a rigid-body or unstable mode has no damping ratio: documented as NaN there,
+        # and only there
+        other = np.array([k != "elastic" for k in result.kinds])
+        assert np.all(np.isnan(result.damping_ratios[other]))
+        return [result.natural_frequencies, result.eigenvalues, np.ravel(result.shapes),
+                result.modal_masses, result.modal_stiffnesses, result.modal_dampings,
+                result.damping_ratios[~other]]
+    if type(result).__name__ == "ComplexModes":
+        # a zero eigenvalue (a rigid-body mode) has no damping ratio: NaN there only
+        zero = result.eigenvalues == 0
+        assert np.all(np.isnan(result.damping_ratios[zero]))
+        return [np.abs(result.eigenvalues), result.natural_frequencies,
+                result.damping_ratios[~zero], np.abs(result.right), np.abs(result.left)]
     if hasattr(result, "to_dict"):
         out = []
         for v in result.to_dict().values():
@@ -269,8 +283,12 @@ def test_extreme_but_representable_systems():
     with pytest.raises(ValueError, match="damping/mass ratio"):
         MultiDofSystem([[1e-301]], [[1e308]], [[1e-301]])
     # a symmetric matrix with entries near the float64 limit is symmetric
-    big = MultiDofSystem([[1.0]], [[1e308]], [[1.0]])
-    assert big.damping[0, 0] == 1e308
+    big = MultiDofSystem([[1e308, 1e307], [1e307, 1e308]], np.zeros((2, 2)),
+                         [[1e308, -1e307], [-1e307, 1e308]])
+    assert big.mass[0, 0] == 1e308 and big.natural_frequencies[0] == pytest.approx(1.0, rel=0.2)
+    # and the state matrix keeps headroom: M^-1 C past 1e300 is refused by name
+    with pytest.raises(ValueError, match="damping/mass ratio 1e\\+308/1.0 is past 1e\\+300"):
+        MultiDofSystem([[1.0]], [[1e308]], [[1.0]])
 
 
 def test_overflowing_outputs_are_refused_by_name():
@@ -363,3 +381,31 @@ def test_the_sweeps_ran():
 
 if __name__ == "__main__":  # pragma: no cover
     pytest.main([__file__, "-q"])
+
+
+def test_what_randomised_sweeps_found():
+    # found by running the sweeps under random hypothesis seeds; each pinned here
+    from mechlti import sdof, shock
+
+    with pytest.raises(ValueError, match="transition matrix .* grows for t < 0.*t=-1.0"):
+        sdof.transition_matrix(697.0, 1.0, -1.0)  # e^(697): past float64
+    assert np.isfinite(sdof.transition_matrix(2.0, 0.5, -1.0)).all()  # a modest t < 0 works
+    # Miles: f S = 1e308 and 1/zeta = 4.5e310 overflowed on the way to a representable rms
+    assert shock.miles_rms(1e154, 1.0, 1e154) == pytest.approx(1e154 * np.sqrt(np.pi / 4))
+    assert shock.miles_rms(1.0, 2.2250738585e-311, 1.0) == pytest.approx(
+        np.sqrt(np.pi / 4) / np.sqrt(2.2250738585e-311), rel=1e-9)
+    # a defective state matrix (a rigid-body mode of a free mass): warned, not inf
+    with pytest.warns(MechltiWarning, match="defective"):
+        modes = MultiDofSystem([[1.0]], [[0.0]], [[0.0]]).complex_modes()
+    assert np.all(np.isfinite(modes.left))
+    with pytest.raises(ValueError, match="frequency squared times mass overflows"):
+        MultiDofSystem([[1.0]], [[0.0]], [[-1.0]]).frf(np.array([1e300, 2e300]),
+                                                       method="direct")
+    # a noise-free decay near 1e308: the decrement's noise floor is rounding, not zero
+    t = np.linspace(0.0, 12 * np.pi, 400)
+    d = identify.fit_decrement(t, 1e300 * sdof.free_response(1.0, 0.01, t, 1.0, 0.0))
+    assert d.damping_ratio == pytest.approx(0.01, rel=1e-3)
+    # a spike is not a resonance
+    w = np.linspace(0.0, 0.002, 8)
+    with pytest.raises(ValueError, match="frf has a spike"):
+        identify.half_power(w, np.r_[1e-144, -1.0, 1e-144 * np.ones(6)] + 0j)
