@@ -246,10 +246,14 @@ def _causal(kind: str, natural_frequency, damping_ratio, t):
                 late = ~np.isfinite(tau) | (rate * tau > 1000.0)
             if late.any():
                 wl = w[late]
-                with np.errstate(over="ignore", under="ignore"):
+                with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+                    # the ramp's limit t/wn^2 - 2 zeta/wn^3 as (wn t - 2 zeta)/wn^3: one
+                    # overflow (refused below), never inf - inf
                     res[late] = (1.0 / wl / wl if kind == "step" else
-                                 tt[late] / wl / wl - 2.0 * z[late] / wl / wl / wl)
+                                 (tt[late] * wl - 2.0 * z[late]) / wl / wl / wl)
         out[on] = res
+    _v.refuse_out_of_range(~np.isfinite(out), f"the unit {kind} response",
+                           natural_frequency=wn, damping_ratio=zeta, t=t)
     return _v.finish(out.reshape(shape), wn0, zeta0, t0)
 
 

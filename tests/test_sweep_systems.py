@@ -194,10 +194,10 @@ def frf_records(draw):
     wn = draw(st.sampled_from([1e-3, 1.0, 2 * np.pi, 1e4]))
     zeta = draw(st.sampled_from([0.0, 1e-4, 0.02, 0.3, 1.5]))
     w = wn * np.linspace(draw(st.sampled_from([0.0, 0.2, 0.9])), 2.0, n)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # inf at a resonance
         H = draw(scales) / (wn**2 - w**2 + 2j * zeta * wn * w)
-    H = H * (1 + draw(st.sampled_from([0.0, 0.01, 1.0])) * np.random.default_rng(
-        draw(st.integers(0, 2**31 - 1))).standard_normal(n))
+        H = H * (1 + draw(st.sampled_from([0.0, 0.01, 1.0])) * np.random.default_rng(
+            draw(st.integers(0, 2**31 - 1))).standard_normal(n))
     kind = draw(st.integers(0, 6))
     if kind == 0:
         H[draw(st.integers(0, n - 1))] = draw(spoils)
@@ -390,6 +390,9 @@ def test_what_randomised_sweeps_found():
     with pytest.raises(ValueError, match="transition matrix .* grows for t < 0.*t=-1.0"):
         sdof.transition_matrix(697.0, 1.0, -1.0)  # e^(697): past float64
     assert np.isfinite(sdof.transition_matrix(2.0, 0.5, -1.0)).all()  # a modest t < 0 works
+    # the ramp's late limit t/wn^2 - 2 zeta/wn^3 past float64: refused, not inf - inf
+    with pytest.raises(ValueError, match="unit ramp response is outside the float64 range"):
+        sdof.ramp_response(1.821755850743627e-220, 1.0, 5.489209762064481e+222)
     # Miles: f S = 1e308 and 1/zeta = 4.5e310 overflowed on the way to a representable rms
     assert shock.miles_rms(1e154, 1.0, 1e154) == pytest.approx(1e154 * np.sqrt(np.pi / 4))
     assert shock.miles_rms(1.0, 2.2250738585e-311, 1.0) == pytest.approx(
