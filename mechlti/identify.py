@@ -172,6 +172,9 @@ class FRFFit(Result):
 
 
 def _record(t, x):
+    """A validated free-decay record (t, x / unit, unit): x in units of its largest
+    magnitude, so that no square of it can overflow; the fits multiply their amplitudes back
+    by unit."""
     t = _v.real(t, "t")
     x = _v.real(x, "x")
     if t.ndim != 1 or x.shape != t.shape:
@@ -186,7 +189,8 @@ def _record(t, x):
                          f"t[{i + 1}] = {float(t[i + 1])!r}")
     if np.ptp(x) == 0:
         raise ValueError("x is constant: there is no response to identify")
-    return t, x
+    unit = float(np.max(np.abs(x)))
+    return t, x / unit, unit
 
 
 def _dominant_period(t, x, differenced: bool):
@@ -353,17 +357,14 @@ def fit_decrement(t, x, *, cycles=None) -> DecrementFit:
     >>> round(r.damping_ratio, 6), round(r.natural_frequency, 5)
     (0.05, 6.28319)
     """
-    t, x = _record(t, x)
+    t, x, unit = _record(t, x)
     if cycles is not None and (isinstance(cycles, bool) or not isinstance(cycles, (int, np.integer))
                                or cycles < 1):
         raise ValueError(f"cycles must be a whole number >= 1; got {cycles!r}")
     _v.uniform_step(t, "the decrement's period estimate and windows count samples; "
                     "fit_free_decay takes any time stamps", 1e-3)
-    # times from the record's start and the record, in units of its largest value, less
-    # its median: epoch time stamps and large static offsets keep their digits, and no
-    # square of the record overflows
-    unit = float(np.max(np.abs(x)))
-    x = x / unit
+    # times from the record's start and the record less its median: epoch time stamps and
+    # large static offsets keep their digits
     t0, level = float(t[0]), float(np.median(x))
     t, x = t - t0, x - level
     period, offset, noise = _decay_period(t, x)
@@ -611,11 +612,9 @@ def fit_free_decay(t, x) -> FreeDecayFit:
 
     from . import sdof
 
-    t, x = _record(t, x)
-    # the record in units of its largest value (no square of it can overflow), less its
-    # median (a large static offset keeps its digits out of the fit); both undone at the end
-    unit = float(np.max(np.abs(x)))
-    x = x / unit
+    t, x, unit = _record(t, x)
+    # the record less its median: a large static offset keeps its digits out of the fit
+    # (the median and the unit are undone at the end)
     level = float(np.median(x))
     x = x - level
     tt = t - t[0]
